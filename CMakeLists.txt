@@ -15,6 +15,14 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(GSL REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+
+# Optimization where it pays. The solver, the RRE core and the benchmark keep the build type's
+# -O3. The report tools (tables, ledger, numbers, the studies' summaries, the cross-check driver)
+# parse and print a few thousand numbers per run: at -O1 they compile in half the time, which is
+# most of a clean `make paper` (issue 5), and run as fast to within the noise. rre at -O2: its
+# templates for five precisions are the largest file of all (17.7 s at -O3, 12.2 s at -O2).
+set(SPH_TOOL_OPTIMIZATION $<$<CONFIG:Release>:-O1>)
+set(SPH_RRE_OPTIMIZATION $<$<CONFIG:Release>:-O2>)
 if(SPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

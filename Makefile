@@ -13,11 +13,16 @@
 # that write several files, .DELETE_ON_ERROR, no prompts.
 #
 # How the DAG stays minimal:
-#   - Every program (build/solver, build/rre, build/paper/tableN, ...) depends on one build stamp,
-#     $(BUILT), through a rule with an empty recipe. The stamp's recipe runs `cmake --build`, which
-#     relinks only what changed; make then re-reads each program's time stamp, so an unchanged
-#     binary does not rerun what depends on it. Touching rre/ sources relinks build/rre only: the
-#     rre outputs and the tables are redone, the solver runs are not.
+#   - Every program (build/solver, build/rre, build/paper/tableN, ...) depends on a build stamp
+#     through a rule with an empty recipe. The stamp's recipe runs `cmake --build`, which relinks
+#     only what changed; make then re-reads each program's time stamp, so an unchanged binary does
+#     not rerun what depends on it. Touching rre/ sources relinks build/rre only: the rre outputs
+#     and the tables are redone, the solver runs are not.
+#   - Three stamps, built one after the other (never two cmake builds in one tree at once):
+#     $(SOLVER_BUILT) the solver alone, so that its long runs start while the rest compiles;
+#     $(PROGRAMS_BUILT) every program of the pipeline (PIPELINE_TARGETS, the CMake targets; the
+#     fragments add theirs): all that `make paper` builds; $(BUILT) everything, tests included,
+#     for `make check`.
 #   - Programs write their outputs atomically (temporary file, then rename), so an interrupted make
 #     leaves no half-written artifact, and .DELETE_ON_ERROR removes the target of a failed recipe.
 #   - The data rules do not depend on this Makefile: editing it does not rerun the solver. After a
@@ -28,8 +33,10 @@
 #   paper/paper.mk            figures, ledger and paper/main.pdf: adds them to `paper` (issue 3)
 #   bench/bench.mk            `make bench`, and the timing file behind Table 2 (issue 5)
 #   studies/studies.mk        the failure studies (issue 6): adds to `deterministic` and `paper`
-# They may use the variables defined below (BUILD, BUILT, DATA, TABLES, FIGURES, TIMING, SOLVER,
-# RRE, DEPS_BUILD, DEPS_PAPER) and add prerequisites to these targets:
+# They may use the variables defined below (BUILD, BUILT, PROGRAMS_BUILT, DATA, TABLES, FIGURES,
+# TIMING, SOLVER, RRE, DEPS_BUILD, DEPS_PAPER), append the CMake targets of their programs to
+# PIPELINE_TARGETS (their programs then depend on $(PROGRAMS_BUILT)), and add prerequisites to
+# these targets:
 #   check:          their test targets
 #   paper:          their report outputs
 #   deterministic:  any committed text artifact they generate; it must be written under $(DATA) or
@@ -49,6 +56,8 @@ SHELL := /bin/bash
 
 BUILD   := build
 STAMPS  := $(BUILD)/stamps
+SOLVER_BUILT   := $(STAMPS)/solver-built
+PROGRAMS_BUILT := $(STAMPS)/programs-built
 BUILT   := $(STAMPS)/built
 REGEN   := $(BUILD)/regen
 DATA    := data
@@ -63,19 +72,18 @@ CMAKE            := cmake
 CTEST            := ctest
 CMAKE_BUILD_TYPE := Release
 CTEST_FLAGS      := --output-on-failure
-# build/solver and build/rre (issue 2). Transitional: while the top-level CMakeLists.txt says
-# add_subdirectory(solver) rather than add_subdirectory(solver solver.dir), build/solver is that
-# subdirectory's binary directory and the program is built inside it, as build/solver/solver.
-program_path = $(if $(shell grep -Eqs '^[[:space:]]*add_subdirectory\([[:space:]]*$(1)[[:space:]]+[^)[:space:]]' \
-                 CMakeLists.txt && echo own),$(BUILD)/$(1),$(BUILD)/$(1)/$(1))
-SOLVER := $(call program_path,solver)
-RRE    := $(call program_path,rre)
+# build/solver and build/rre (issue 2): CMakeLists.txt names their binary directories solver.dir
+# and rre.dir, so that the programs can be build/solver and build/rre.
+SOLVER := $(BUILD)/solver
+RRE    := $(BUILD)/rre
 TABLE1 := $(BUILD)/paper/table1
 TABLE2 := $(BUILD)/paper/table2
 TABLE3 := $(BUILD)/paper/table3
 TABLE4 := $(BUILD)/paper/table4
 TABLE5 := $(BUILD)/paper/table5
 PROGRAMS := $(SOLVER) $(RRE) $(TABLE1) $(TABLE2) $(TABLE3) $(TABLE4) $(TABLE5)
+# The CMake targets of the pipeline's programs other than the solver (the fragments append theirs).
+PIPELINE_TARGETS := rre table1 table2 table3 table4 table5
 
 # ---- The runs of the paper (section 4) ------------------------------------------------------------
 
@@ -204,17 +212,26 @@ $(BUILD)/CMakeCache.txt: | $(DEPS_BUILD)
 	$(CMAKE) -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(CMAKE_BUILD_TYPE)
 
 # `+`: cmake's own make joins this make's job server, so `make -j2` builds on both cores.
-$(BUILT): $(BUILD)/CMakeCache.txt $(SOURCES)
-	+$(CMAKE) --build $(BUILD) -- --no-print-directory
-	@for p in $(PROGRAMS); do [ -f "$$p" ] && [ -x "$$p" ] || { \
-	  echo "make: the build did not produce the program $$p (if it is a directory, the build tree is stale: make clean)" >&2; \
-	  exit 1; }; done
+$(SOLVER_BUILT): $(BUILD)/CMakeCache.txt $(SOURCES)
+	+$(CMAKE) --build $(BUILD) --target solver -- --no-print-directory
 	@mkdir -p $(@D)
 	@touch $@
 
-# Empty recipe: after the build stamp, make re-reads each program's time stamp, so only the
+$(PROGRAMS_BUILT): $(SOLVER_BUILT) $(SOURCES)
+	+$(CMAKE) --build $(BUILD) --target $(sort $(PIPELINE_TARGETS)) -- --no-print-directory
+	@for p in $(PROGRAMS); do [ -f "$$p" ] && [ -x "$$p" ] || { \
+	  echo "make: the build did not produce the program $$p (if it is a directory, the build tree is stale: make clean)" >&2; \
+	  exit 1; }; done
+	@touch $@
+
+$(BUILT): $(PROGRAMS_BUILT) $(SOURCES)
+	+$(CMAKE) --build $(BUILD) -- --no-print-directory
+	@touch $@
+
+# Empty recipes: after a build stamp, make re-reads each program's time stamp, so only the
 # programs cmake actually relinked count as changed.
-$(PROGRAMS): $(BUILT) ;
+$(SOLVER): $(SOLVER_BUILT) ;
+$(filter-out $(SOLVER),$(PROGRAMS)): $(PROGRAMS_BUILT) ;
 
 # ---- Data: solver levels files and rre outputs -------------------------------------------------
 

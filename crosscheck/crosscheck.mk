@@ -43,10 +43,11 @@ ASAN_BUILD ?= $(BUILD)-asan
 
 .PHONY: crosscheck crosscheck-programs hostile fuzz fuzz-build fuzz-replay check-sanitize
 
-ifdef BUILT
-# Inside the top-level Makefile: its build stamp builds every program (cmake --build $(BUILD)).
-crosscheck-programs: $(BUILT)
-$(CROSSCHECK): $(BUILT) ;
+ifdef PROGRAMS_BUILT
+# Inside the top-level Makefile: its stamp of the pipeline's programs builds this one too.
+PIPELINE_TARGETS += crosscheck
+crosscheck-programs: $(PROGRAMS_BUILT)
+$(CROSSCHECK): $(PROGRAMS_BUILT) ;
 crosscheck_setup := | $(DEPS_BUILD)
 else
 # Standalone (make -f crosscheck/crosscheck.mk ...): configure $(BUILD) if nobody has yet.
@@ -71,7 +72,7 @@ crosscheck: crosscheck-programs $(CROSSCHECK_LEVEL_FILES)
 
 # The tables as files, for the report and for the regeneration check. The program exits 1 when a
 # check fails (after writing the table, whose FAIL rows say which), so make stops there.
-ifdef BUILT
+ifdef PROGRAMS_BUILT
 $(TABLES)/gsl_crosscheck.txt $(TABLES)/gsl_crosscheck.tex &: $(CROSSCHECK) $(SOLVER) $(RRE) $(CROSSCHECK_LEVEL_FILES)
 	$(crosscheck_recipe)
 else

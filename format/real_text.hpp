@@ -31,6 +31,22 @@ std::string format_real(const Real& value) {
     return out.str();
 }
 
+// binary128 through libquadmath directly: the same digits as the stream (which calls
+// quadmath_snprintf with this format), without a stream per number. rre prints thousands of them
+// per run, and the stream was half of its cost (bench: RRE share of the solve).
+template <>
+inline std::string format_real<boost::multiprecision::float128>(const boost::multiprecision::float128& value) {
+    static_assert(round_trip_digits<boost::multiprecision::float128>() == 36, "%.35Qe prints 36 digits");
+    char buffer[64];
+    const int length = quadmath_snprintf(buffer, sizeof buffer, "%.35Qe", value.backend().value());
+    if (length < 0 || length >= static_cast<int>(sizeof buffer)) {
+        std::ostringstream out;
+        out << std::scientific << std::setprecision(35) << value;
+        return out.str();
+    }
+    return std::string(buffer, static_cast<std::size_t>(length));
+}
+
 // What is wrong with a token that should hold a number.
 enum class NumberProblem { none, not_a_number, not_finite, overflow, underflow };
 

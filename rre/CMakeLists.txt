@@ -3,6 +3,7 @@
 add_library(rre_core STATIC rre_app.cpp)
 target_include_directories(rre_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rre_core PUBLIC levels_format Boost::program_options)
+target_compile_options(rre_core PRIVATE ${SPH_RRE_OPTIMIZATION})
 
 add_executable(rre main.cpp)
 target_link_libraries(rre PRIVATE rre_core)

@@ -30,7 +30,8 @@ enum class Orders { known, apparent };
 
 // Diagnosis of one (g, m) cell, from the two differences V[g-1][m] - V[g-2][m] and
 // V[g][m] - V[g-1][m] (docs/levels-format.md, "What rre writes"). Precedence, first match wins:
-// roundoff, oscillating, divergent, non_asymptotic, ok. `undefined` (printed NA) when fewer than
+// roundoff, oscillating, divergent, non_asymptotic, ok; with exact values, non_asymptotic also
+// when p_E departs from p_m (effective_order_departs). `undefined` (printed NA) when fewer than
 // two differences exist and the one there is above the noise.
 enum class Diagnosis { undefined, ok, roundoff, oscillating, non_asymptotic, divergent };
 
@@ -235,11 +236,20 @@ bool cell_exists(const Triangle<Real>& t, int g, int m) {
 }
 
 // The triangle of values, Eq. (33)/(36), with the a-posteriori quantities of every cell
-// (Eq. 25, 26, 29/35, 30) and the propagated representation-noise bound; no diagnosis.
+// (Eq. 25, 26, 29/35, 30) and the propagated representation-noise bound; no diagnosis. With
+// `values_only` the a-posteriori quantities are skipped (the noise probe of apparent mode).
+//
+// Transcendentals are the cost here (binary128 log and pow are library calls of a microsecond),
+// so each is computed once: log q per triangle, q^{p_m} per column, log|D| of each difference
+// D[g][m] = V[g][m] - V[g-1][m] and log|E| of each error once per cell, each serving the two
+// apparent (effective) orders it enters. With the apparent order p_U of Eq. (35),
+// q^{p_U} = D[g-1][m] / D[g][m] exactly, so Eq. (30) and Eq. (36) use that ratio instead of
+// pow(q, p_U): the same formula, one rounding instead of a log, an exp and their errors.
 template <class Real>
 Triangle<Real> compute_values(const std::vector<Real>& values, const Real& q, const Settings<Real>& settings,
-                              const std::vector<Real>& exact) {
+                              const std::vector<Real>& exact, bool values_only = false) {
     using std::abs;
+    using std::log;
     using std::pow;
     const int G = static_cast<int>(values.size());
     const Orders orders = settings.orders;
@@ -253,11 +263,23 @@ Triangle<Real> compute_values(const std::vector<Real>& values, const Real& q, co
     t.top_m = top;
     t.cells.resize(G);
     for (int g = 0; g < G; ++g) t.cells[g].resize(std::min(orders == Orders::known ? g : g / 2, top) + 1);
-    auto p_m = [&](int m) { return Real(settings.p0 + settings.dp * m); };
+    if (G == 0) return t;
+    const Real log_q = G > 1 ? Real(log(q)) : Real(0);
 
-    // Column by column: values of column m need p_U of column m-1 (apparent orders).
+    // Per column m: D[g] (NA where either value is), log|D[g]| (NA for D = 0), q^{p_U} of each
+    // cell (the next column's step ratio in apparent mode) and log|E[g]|.
+    std::vector<std::optional<Real>> difference(G), log_difference(G), growth(G), log_error(G);
+    std::vector<std::optional<Real>> previous_growth(G);
+
     for (int m = 0; m <= top; ++m) {
-        for (int g = first_level(m, orders); g < G; ++g) {
+        const int first = first_level(m, orders);
+        // Eq. (33): the known order's ratio q^{p_{m-1}}, once for the column.
+        std::optional<Real> known_ratio;
+        if (m > 0 && orders == Orders::known) {
+            const Real p = settings.p0 + settings.dp * (m - 1);
+            if (p > 0) known_ratio = Real(pow(q, p));
+        }
+        for (int g = first; g < G; ++g) {
             Cell<Real>& cell = t.cells[g][m];
             if (m == 0) {
                 cell.value = finite_or_na(values[g]);
@@ -266,38 +288,51 @@ Triangle<Real> compute_values(const std::vector<Real>& values, const Real& q, co
             } else {
                 const Cell<Real>& fine = t.cells[g][m - 1];
                 const Cell<Real>& coarse = t.cells[g - 1][m - 1];
-                const std::optional<Real> order = orders == Orders::known ? std::optional<Real>(p_m(m - 1)) : fine.p_U;
-                if (fine.value && coarse.value && order) {
-                    cell.value = richardson_step(*coarse.value, *fine.value, q, *order);
+                const std::optional<Real>& ratio = orders == Orders::known ? known_ratio : previous_growth[g];
+                // q^p - 1 > 0 is Eq. (30)'s p > 0 for q > 1.
+                if (fine.value && coarse.value && ratio && *ratio - 1 > 0) {
+                    const Real r = *ratio;
+                    cell.value = finite_or_na(Real(*fine.value + (*fine.value - *coarse.value) / (r - 1)));
                     if (cell.value) {
                         // Round-off propagation, first order and worst case: V = (r V_f - V_c)/(r - 1),
                         // so n = (r n_f + n_c)/(r - 1) (that is (r+1)/(r-1) times equal inputs'),
                         // plus the rounding of this step in the working type.
-                        const Real r = pow(q, *order);
                         cell.noise = (r * fine.noise + coarse.noise) / (r - 1) + 2 * work_epsilon * abs(*cell.value);
                     }
                 }
             }
-            if (!exact.empty() && cell.value) {
+            if (!values_only && !exact.empty() && cell.value) {
                 cell.error = finite_or_na(Real(exact[g] - *cell.value));  // E = Psi - psi (section 3.1)
                 if (cell.error) cell.abs_error = abs(*cell.error);
             }
         }
+        if (values_only) continue;
         // A-posteriori quantities of column m.
-        for (int g = first_level(m, orders); g < G; ++g) {
+        for (int g = first; g < G; ++g) {
             Cell<Real>& cell = t.cells[g][m];
-            if (cell_exists(t, g - 2, m)) {
-                const Cell<Real>& c2 = t.cells[g - 2][m];
-                const Cell<Real>& c1 = t.cells[g - 1][m];
-                if (c2.value && c1.value && cell.value) {
-                    cell.p_U = apparent_order(*c2.value, *c1.value, *cell.value, q);  // Eq. (35)
-                    if (cell.p_U) cell.psi_inf = richardson_step(*c1.value, *cell.value, q, *cell.p_U);  // Eq. (30)
-                    if (cell.psi_inf) cell.U = finite_or_na(Real(*cell.psi_inf - *cell.value));     // Eq. (26)
+            difference[g] = log_difference[g] = growth[g] = log_error[g] = std::nullopt;
+            if (g > first && cell.value && t.cells[g - 1][m].value) {
+                difference[g] = finite_or_na(Real(*cell.value - t.cells[g - 1][m].value.value()));
+                if (difference[g] && *difference[g] != 0) log_difference[g] = Real(log(abs(*difference[g])));
+            }
+            if (cell.error && *cell.error != 0) log_error[g] = Real(log(abs(*cell.error)));
+            // Eq. (35): log(|D1| / |D2|) / log q, the logarithms taken separately (the ratio could
+            // overflow); NA for a zero difference (never trusted) and for differences of opposite
+            // sign (the error model U = K h^p has no sign change).
+            if (g >= first + 2 && log_difference[g - 1] && log_difference[g] &&
+                detail::same_sign(*difference[g - 1], *difference[g])) {
+                cell.p_U = finite_or_na(Real((*log_difference[g - 1] - *log_difference[g]) / log_q));
+                if (cell.p_U) {
+                    growth[g] = finite_or_na(Real(*difference[g - 1] / *difference[g]));  // q^{p_U}
+                    if (growth[g] && *growth[g] - 1 > 0)
+                        cell.psi_inf = finite_or_na(Real(*cell.value + *difference[g] / (*growth[g] - 1)));  // Eq. (30)
+                    if (cell.psi_inf) cell.U = finite_or_na(Real(*cell.psi_inf - *cell.value));  // Eq. (26)
                 }
             }
-            if (cell_exists(t, g - 1, m) && cell.error && t.cells[g - 1][m].error)
-                cell.p_E = effective_order(*t.cells[g - 1][m].error, *cell.error, q);  // Eq. (25)
+            if (g > first && log_error[g - 1] && log_error[g])
+                cell.p_E = finite_or_na(Real((*log_error[g - 1] - *log_error[g]) / log_q));  // Eq. (25)
         }
+        previous_growth.swap(growth);
     }
     return t;
 }
@@ -348,7 +383,30 @@ std::vector<Real> measured_floor(const Triangle<Real>& known, const Real& input_
     return floor;
 }
 
-// The diagnosis of every cell from its two differences (see Diagnosis for the precedence).
+// With exact values: the differences can be asymptotic while the values converge to a wrong
+// limit (an error that does not depend on h: a fixed time step, a kernel that discretizes another
+// equation). Only the effective order sees that. It departs when |p_E - p_m| exceeds the order
+// tolerance plus what noise can do to p_E: with noise n in each error (the noise level of the
+// differences there), p_E = log(|E[g-1]| / |E[g]|) / log q moves by up to
+// (n[g-1] / |E[g-1]| + n[g] / |E[g]|) / log q. Both errors must be above their noise level: below
+// it, p_E measures noise.
+template <class Real>
+bool effective_order_departs(const Triangle<Real>& t, const Settings<Real>& settings, int g, int m, const Real& p_m) {
+    using std::abs;
+    using std::log;
+    const Cell<Real>& cell = t.cells[g][m];
+    const Cell<Real>& c1 = t.cells[g - 1][m];
+    const Cell<Real>& c2 = t.cells[g - 2][m];
+    if (!cell.p_E || !cell.abs_error || !c1.abs_error) return false;
+    const Real fine_noise = difference_noise(cell, c1, settings.noise_factor, t.measured_floor[g]);
+    const Real coarse_noise = difference_noise(c1, c2, settings.noise_factor, t.measured_floor[g - 1]);
+    if (!(*cell.abs_error > fine_noise && *c1.abs_error > coarse_noise)) return false;
+    const Real noise_slack = (coarse_noise / *c1.abs_error + fine_noise / *cell.abs_error) / log(t.q);
+    return abs(*cell.p_E - p_m) > settings.order_tolerance + noise_slack;
+}
+
+// The diagnosis of every cell from its two differences (see Diagnosis for the precedence), and
+// from p_E when exact values are given (effective_order_departs).
 template <class Real>
 void diagnose(Triangle<Real>& t, const Settings<Real>& settings) {
     using std::abs;
@@ -383,6 +441,8 @@ void diagnose(Triangle<Real>& t, const Settings<Real>& settings) {
                 cell.diagnosis = Diagnosis::divergent;
             else if (!cell.p_U || abs(*cell.p_U - p_m) > settings.order_tolerance)
                 cell.diagnosis = Diagnosis::non_asymptotic;
+            else if (effective_order_departs(t, settings, g, m, p_m))
+                cell.diagnosis = Diagnosis::non_asymptotic;
             else
                 cell.diagnosis = Diagnosis::ok;
         }
@@ -412,7 +472,8 @@ Triangle<Real> extrapolate(const std::vector<Real>& values, const Real& q, const
         Settings<Real> probe = settings;
         probe.orders = Orders::known;
         probe.max_m = -1;
-        t.measured_floor = detail::measured_floor(detail::compute_values(values, q, probe, {}), settings.input_epsilon);
+        t.measured_floor =
+            detail::measured_floor(detail::compute_values(values, q, probe, {}, true), settings.input_epsilon);
     }
     detail::diagnose(t, settings);
     return t;

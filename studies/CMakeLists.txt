@@ -5,9 +5,11 @@
 add_library(study_analysis STATIC study_analysis.cpp)
 target_include_directories(study_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(study_analysis PUBLIC levels_format)
+target_compile_options(study_analysis PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 add_executable(study_summary study_summary.cpp)
 target_link_libraries(study_summary PRIVATE study_analysis)
+target_compile_options(study_summary PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 if(SPH_TESTS)
   add_executable(studies_tests

@@ -27,13 +27,10 @@ STUDY_TABLE1_TEX := $(TABLES)/failure_studies_table1.tex
 STUDY_GNUPLOT   ?= gnuplot
 STUDY_SCRIPTS   := paper/scripts
 
-# The build stamp is out of date when a source of this area is newer (the top-level SOURCES list
-# does not search studies/).
-STUDIES_SOURCES := $(shell find $(STUDIES_DIR) -type f \( -name '*.cpp' -o -name '*.hpp' \
-                     -o -name CMakeLists.txt \) 2>/dev/null | LC_ALL=C sort)
-$(BUILT): $(STUDIES_SOURCES)
-$(STUDY_SUMMARY): $(BUILT) ;
-$(STUDY_NUMBERS): $(BUILT)
+# The top-level SOURCES list, behind the build stamps, covers studies/ too.
+PIPELINE_TARGETS += study_summary numbers
+$(STUDY_SUMMARY): $(PROGRAMS_BUILT) ;
+$(STUDY_NUMBERS): $(PROGRAMS_BUILT)
 
 # $(call study_run,COMMAND...): run in the parent of $(DATA), naming files data/..., so that the
 # provenance lines read the same wherever $(DATA) is (make check regenerates into build/regen/).

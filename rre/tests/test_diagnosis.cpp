@@ -258,3 +258,66 @@ TEST_CASE("a ratio within the tolerance of a small fraction is snapped to it", "
     // A single level has no ratio.
     CHECK(rre::refinement_ratio(std::vector<Real>{Real(1)}, Real(1) / 1000000) == 0);
 }
+
+TEST_CASE("with exact values, convergence in h to a wrong limit is non-asymptotic", "[diagnosis][exact]") {
+    // v = 1 + 1/1000 + x^2 + x^4, x = h/16: the differences between levels are those of a clean
+    // expansion in x^2, x^4, so without the exact value every cell with two differences is ok.
+    // Against the exact value 1 the error tends to -1/1000, which does not depend on h: p_E -> 0
+    // while p_m = 2, 4, ... (the fixed time step of study 5).
+    const int G = 8;
+    const auto h = halving_h(G);
+    const Real offset = Real(1) / 1000;
+    std::vector<Real> v, exact(G, Real(1));
+    for (const Real& step : h) {
+        const Real x = step / 16;
+        v.push_back(1 + offset + x * x + x * x * x * x);
+    }
+    const auto blind = rre::extrapolate(v, Real(2), settings());
+    const auto seeing = rre::extrapolate(v, Real(2), settings(), exact);
+    int checked = 0;
+    for (int g = 2; g < G; ++g) {
+        for (int m = 0; m + 2 <= g && m <= 1; ++m) {
+            INFO(where(blind, g, m) << " / " << where(seeing, g, m));
+            CHECK(blind.cells[g][m].diagnosis == Diagnosis::ok);
+            CHECK(seeing.cells[g][m].diagnosis == Diagnosis::non_asymptotic);
+            ++checked;
+        }
+    }
+    CHECK(checked == 11);
+    // The same data with the right limit, 1 + 1/1000, keeps ok: p_E = p_U there.
+    const std::vector<Real> right(G, 1 + offset);
+    const auto correct = rre::extrapolate(v, Real(2), settings(), right);
+    for (int g = 2; g < G; ++g) {
+        INFO(where(correct, g, 0));
+        CHECK(correct.cells[g][0].diagnosis == Diagnosis::ok);
+    }
+}
+
+TEST_CASE("p_E from errors near the noise level does not flag a cell", "[diagnosis][exact]") {
+    // Errors E_g = e 4^{G-1-g} (order 2, exact value 1, e = 5e-18), the finest one perturbed by
+    // 15 % as noise would: p_U of the last cell moves by log2(1/0.95) = 0.074 (within the
+    // tolerance 0.1) and p_E by log2(1.15) = 0.20 (beyond it). The perturbation survives every
+    // extrapolation unchanged, so the measured noise floor (richardson.hpp) sees it: about
+    // 0.15 e (4/3) = 1e-18 at the finest levels. Noise of that size in E moves p_E by up to
+    // (n/|E_{g-1}| + n/|E_g|)/log 2, more than the departure: p_E is not trusted and the cell
+    // stays ok, as its differences say.
+    const int G = 7;
+    const Real finest = Real(5) / 1000000000000000000;  // 5e-18
+    std::vector<Real> v, exact(G, Real(1));
+    for (int g = 0; g < G; ++g) {
+        Real error = finest;
+        for (int k = g; k < G - 1; ++k) error *= 4;
+        if (g == G - 1) error *= Real(115) / 100;
+        v.push_back(1 + error);
+    }
+    const auto t = rre::extrapolate(v, Real(2), settings(), exact);
+    const auto& last = t.cells[G - 1][0];
+    REQUIRE(last.p_U);
+    REQUIRE(last.p_E);
+    using std::abs;
+    CHECK(abs(*last.p_U - 2) < Real(1) / 10);
+    CHECK(abs(*last.p_E - 2) > Real(1) / 10);
+    CHECK(t.measured_floor[G - 1] > finest / 10);
+    CHECK(t.measured_floor[G - 1] < finest / 2);
+    CHECK(rre::diagnosis_name(last.diagnosis) == std::string("ok"));
+}

@@ -4,11 +4,11 @@
 // computed here: the analytical value, a closed form of the discrete solution, the time-discrete
 // limit of Crank-Nicolson, the Fourier series of the step's solution.
 //
-// Two failures are invisible to the diagnosis by construction, and the tests tagged [limitation]
-// say so: a scheme that converges in h, at the expected orders, to a wrong limit (Wendland C2 at
-// h = dx; a fixed dt). The differences between levels are then asymptotic and rre says `ok`;
-// only p_E, which needs the exact solution, shows the floor (studies/README.md, "What rre does
-// not flag").
+// Two failures are invisible to the differences between levels by construction: a scheme that
+// converges in h, at the expected orders, to a wrong limit (Wendland C2 at h = dx; a fixed dt).
+// Without the exact solution rre says `ok`, and the tests tagged [limitation] record that; with
+// it, p_E departs from p_m and rre says `non-asymptotic` (studies/README.md, "What rre flags only
+// with the exact solution").
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -26,6 +26,7 @@ using studies::Number;
 namespace {
 
 const std::vector<std::string> known_mid = {"--var", "psi_mid", "--exact-column", "exact_mid"};
+const std::vector<std::string> known_mid_without_exact = {"--var", "psi_mid"};
 
 studies::Triangle run(const std::vector<std::string>& solver_arguments) {
     return studies_test::rre_triangle(studies_test::solve(solver_arguments), known_mid);
@@ -110,7 +111,7 @@ TEST_CASE("kernels: second neighbours and short walls drop the order to 1, and r
 }
 
 TEST_CASE("kernels: Wendland C2 at h = dx is 15/16 of the 3-point stencil: order 2 to a wrong limit, "
-          "and rre says ok",
+          "ok without the exact solution, non-asymptotic with it",
           "[studies][kernels][limitation]") {
     using std::abs;
     using std::exp;
@@ -130,13 +131,22 @@ TEST_CASE("kernels: Wendland C2 at h = dx is 15/16 of the 3-point stencil: order
         INFO("Np " << (8L << g));
         CHECK(abs(psi[g] - closed) < real100("1e-30"));
     }
-    const studies::Triangle t = studies_test::rre_triangle(levels, known_mid);
-    // Limitation: the differences are asymptotic (p_U = 2, 4), so the diagnosis says ok ...
-    for (const auto* c : column(t, 0))
+    // Limitation: the differences are asymptotic (p_U = 2, 4), so without the exact solution the
+    // diagnosis says ok ...
+    const studies::Triangle blind = studies_test::rre_triangle(levels, known_mid_without_exact);
+    for (const auto* c : column(blind, 0))
         if (c->Np >= 32) CHECK(c->diagnosis == "ok");
-    for (const auto* c : column(t, 1))
+    for (const auto* c : column(blind, 1))
         if (c->Np >= 64) CHECK(c->diagnosis == "ok");
-    // ... while the error stays at (1/15)(e^{1/2} - (1 + e)/2) = 1.4e-2 and p_E goes to 0.
+    // ... while the error stays at (1/15)(e^{1/2} - (1 + e)/2) = 1.4e-2 and p_E goes to 0, which
+    // the diagnosis sees when it has the exact values: no cell is ok.
+    const studies::Triangle t = studies_test::rre_triangle(levels, known_mid);
+    for (const studies::Cell& c : t.cells) {
+        INFO("Np " << c.Np << " m " << c.m);
+        CHECK(c.diagnosis != "ok");
+    }
+    for (const auto* c : column(t, 0))
+        if (c->Np >= 32) CHECK(c->diagnosis == "non-asymptotic");
     const real100 floor = (exp(real100(1) / 2) - (1 + exp(real100(1))) / 2) / 15;
     const studies::Cell* finest = t.find(4096, 2);
     REQUIRE(finest);
@@ -147,7 +157,7 @@ TEST_CASE("kernels: Wendland C2 at h = dx is 15/16 of the 3-point stencil: order
 // ---- Study 5: case III with a fixed time step ---------------------------------------------
 
 TEST_CASE("fixed dt: RRE in h converges to Crank-Nicolson's time-discrete value, "
-          "and the floor shows in p_E only",
+          "and the floor shows in p_E only: non-asymptotic with the exact solution, ok without",
           "[studies][fixed-dt][limitation]") {
     using std::abs;
     using std::exp;
@@ -171,9 +181,17 @@ TEST_CASE("fixed dt: RRE in h converges to Crank-Nicolson's time-discrete value,
         REQUIRE(c.p_E);
         CHECK(abs(*c.p_E) < Number(1) / 100);
     }
-    // Limitation: the h-differences are those of a clean h^2 expansion, so the diagnosis says ok
-    // wherever it has two differences (from N_p = 64 on, m = 0 .. 2).
+    // With the exact values, p_E = 0 against p_m = 2 + 2m: every cell with two differences is
+    // non-asymptotic (from N_p = 64 on, m = 0 .. 2).
     for (const studies::Cell& c : t.cells)
+        if (c.Np >= 64 && c.m <= 2 && c.Np >= (32L << c.m)) {
+            INFO("Np " << c.Np << " m " << c.m);
+            CHECK(c.diagnosis == "non-asymptotic");
+        }
+    // Limitation: the h-differences are those of a clean h^2 expansion, so without the exact
+    // values the diagnosis says ok at the same cells.
+    const studies::Triangle blind = studies_test::rre_triangle(levels, known_mid_without_exact);
+    for (const studies::Cell& c : blind.cells)
         if (c.Np >= 64 && c.m <= 2 && c.Np >= (32L << c.m)) {
             INFO("Np " << c.Np << " m " << c.m);
             CHECK(c.diagnosis == "ok");
