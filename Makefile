@@ -19,7 +19,7 @@
 #     not rerun what depends on it. Touching rre/ sources relinks build/rre only: the rre outputs
 #     and the tables are redone, the solver runs are not.
 #   - Three stamps, built one after the other (never two cmake builds in one tree at once):
-#     $(SOLVER_BUILT) the solver alone, so that its long runs start while the rest compiles;
+#     $(SOLVER_BUILT) the solver alone, so that its long runs can start before the rest is built;
 #     $(PROGRAMS_BUILT) every program of the pipeline (PIPELINE_TARGETS, the CMake targets; the
 #     fragments add theirs): all that `make paper` builds; $(BUILT) everything, tests included,
 #     for `make check`.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "latex_text.hpp"
 #include "levels_file.hpp"
 #include "rre_table.hpp"
 
@@ -61,7 +62,5 @@ std::string ledger_text(const std::vector<LedgerRow>& rows, const std::string& p
 std::string ledger_latex(const std::vector<LedgerRow>& rows, const std::string& provenance);
 std::string ledger_summary_tex(const std::vector<LedgerRow>& rows, const std::string& provenance,
                                const LedgerOptions& options);
-
-std::string latex_escape(const std::string& text);
 
 }  // namespace paper

@@ -103,23 +103,6 @@ std::string text_twin(const std::vector<std::string>& comments, const std::vecto
     return text;
 }
 
-std::string latex_escape(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-            case '\\': out += "\\textbackslash{}"; break;
-            case '&': case '%': case '$': case '#': case '_': case '{': case '}':
-                out += '\\';
-                out += c;
-                break;
-            case '~': out += "\\textasciitilde{}"; break;
-            case '^': out += "\\textasciicircum{}"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
-
 std::string latex_table(const std::string& comment, const std::string& caption, const std::string& label,
                         const std::string& size, const std::string& spec, const std::vector<std::string>& header,
                         const std::vector<std::vector<std::string>>& rows, const std::vector<std::string>& notes) {

@@ -19,6 +19,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "latex_text.hpp"
 #include "precision.hpp"
 #include "rre_table.hpp"
 
@@ -65,8 +66,7 @@ std::string latex_table(const std::string& comment, const std::string& caption, 
                         const std::string& size, const std::string& spec, const std::vector<std::string>& header,
                         const std::vector<std::vector<std::string>>& rows,
                         const std::vector<std::string>& notes = {});
-// Escapes the characters TeX treats specially in running text.
-std::string latex_escape(const std::string& text);
+using paper::latex_escape;
 
 // ---- Orders obtained a posteriori (Tables 3 and 4) --------------------------------------------
 //

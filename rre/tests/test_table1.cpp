@@ -18,20 +18,12 @@
 #include "near.hpp"
 #include "precision.hpp"
 #include "richardson.hpp"
+#include "three_point_closed_forms.hpp"
 
 using levels::float128;
 using levels::real100;
 
 namespace {
-
-real100 closed_form_psi_mid(const real100& h) {
-    using std::exp;
-    using std::sinh;
-    const real100 s = sinh(h / 2);
-    const real100 a = (h / 2) * (h / 2) / (s * s);
-    const real100 e = exp(real100(1));
-    return a * exp(real100(1) / 2) + (1 - a) * (1 + e) / 2;
-}
 
 // Thomas algorithm on (psi_{i-1} - 2 psi_i + psi_{i+1}) / h^2 = e^{x_i}, psi_0 = 1, psi_N = e.
 real100 direct_solve_psi_mid(int intervals) {
@@ -127,7 +119,7 @@ CaseOne case_one_levels() {  // N_p = 8 .. 65536, the paper's 14 levels
     for (int k = 3; k <= 16; ++k) {
         const real100 h = real100(1) / (1L << k);
         data.h.push_back(float128(h));
-        data.psi_mid.push_back(float128(closed_form_psi_mid(h)));
+        data.psi_mid.push_back(float128(testing::case1_discrete_mid(h)));
         data.exact.push_back(float128(exp(real100(1) / 2)));
     }
     return data;
@@ -139,7 +131,7 @@ TEST_CASE("the case I closed form at x = 1/2 equals a direct solve of the 3-poin
     for (int intervals : {8, 16, 64, 256}) {
         const real100 h = real100(1) / intervals;
         INFO("N_p = " << intervals);
-        CHECK(testing::near_relative(closed_form_psi_mid(h), direct_solve_psi_mid(intervals),
+        CHECK(testing::near_relative(testing::case1_discrete_mid(h), direct_solve_psi_mid(intervals),
                                      real100(1000) * testing::epsilon<real100>()));
     }
 }

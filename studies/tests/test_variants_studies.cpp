@@ -115,19 +115,16 @@ TEST_CASE("kernels: Wendland C2 at h = dx is 15/16 of the 3-point stencil: order
           "[studies][kernels][limitation]") {
     using std::abs;
     using std::exp;
-    using std::sinh;
     const levels::LevelsTable levels =
         studies_test::solve({"--case", "I", "--kernel", "wendland-c2", "--levels", "3:12", "--precision", "float128"});
     // Oracle: at h = dx only the first neighbours are inside the support (W' = 0 at 2h), and
     // W'(h) = (5/(8h^2)) (-3 q (1 - q/2)^2) at q = 1, i.e. -15/(32 h^2) against the cubic spline's
     // -1/(2 h^2): the system is (15/16) (psi_{i-1} - 2 psi_i + psi_{i+1})/h^2 = e^{x_i}. As for
-    // case I (oracles.hpp), psi(1/2) = B e^{1/2} + (1 - B)(1 + e)/2 with B = (16/15) A.
+    // case I, psi(1/2) = B e^{1/2} + (1 - B)(1 + e)/2 with B = (16/15) A (oracles.hpp).
     const std::vector<real100> h = levels.column<real100>("h");
     const std::vector<real100> psi = levels.column<real100>("psi_mid");
     for (std::size_t g = 0; g < h.size(); ++g) {
-        const real100 s = sinh(h[g] / 2);
-        const real100 b = real100(16) / 15 * (h[g] / 2) * (h[g] / 2) / (s * s);
-        const real100 closed = b * exp(real100(1) / 2) + (1 - b) * (1 + exp(real100(1))) / 2;
+        const real100 closed = studies_test::case1_discrete_mid(h[g], real100(15) / 16);
         INFO("Np " << (8L << g));
         CHECK(abs(psi[g] - closed) < real100("1e-30"));
     }
