@@ -15,7 +15,7 @@ add_executable(sph_bench
   wp_measure_mpfr.cpp
   wp_report.cpp)
 target_include_directories(sph_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/solver/tests)
-target_link_libraries(sph_bench PRIVATE sph_solver rre_core levels_format paper_support)
+target_link_libraries(sph_bench PRIVATE sph_solver rre_core levels_format)
 # The report writer and the command line are not timed: the tools' -O1 (top-level CMakeLists.txt).
 set_source_files_properties(main.cpp wp_report.cpp PROPERTIES COMPILE_OPTIONS "${SPH_TOOL_OPTIMIZATION}")
 

@@ -9,6 +9,7 @@
 
 #include "best.hpp"
 #include "gci.hpp"
+#include "latex_text.hpp"
 
 namespace rre {
 
@@ -484,23 +485,6 @@ struct ReportLine {
     std::string quantity, value, meaning;
 };
 
-std::string escape_latex(const std::string& text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '_': case '%': case '&': case '#': case '$': case '{': case '}': out += '\\'; out += c; break;
-            case '^': out += "\\^{}"; break;
-            case '~': out += "\\~{}"; break;
-            case '\\': out += "\\textbackslash{}"; break;
-            case '|': out += "\\textbar{}"; break;
-            case '<': out += "\\textless{}"; break;
-            case '>': out += "\\textgreater{}"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
-
 std::string escape_markdown_cell(const std::string& text) {
     std::string out;
     for (char c : text) {
@@ -514,7 +498,7 @@ std::string escape_markdown_cell(const std::string& text) {
 // in math mode, and leave NA and words as text.
 std::string latex_value(const std::string& value) {
     const levels::NumberSyntax syntax = levels::scan_number(value);
-    if (!syntax.valid) return "\\texttt{" + escape_latex(value) + "}";
+    if (!syntax.valid) return "\\texttt{" + levels::latex_escape(value) + "}";
     return "$" + value + "$";
 }
 
@@ -587,11 +571,11 @@ std::string run_gci(const Options& options, const levels::LevelsTable& table, le
         }
         case ReportFormat::latex: {
             out = "% " + provenance<Real>(options, precision) + "\n% " + input_line(table) + "\n";
-            out += "\\begin{tabular}{lll}\n\\hline\n\\multicolumn{3}{l}{" + escape_latex(title) +
+            out += "\\begin{tabular}{lll}\n\\hline\n\\multicolumn{3}{l}{" + levels::latex_escape(title) +
                    "}\\\\\n\\hline\nquantity & value & meaning\\\\\n\\hline\n";
             for (const auto& line : lines)
-                out += "\\texttt{" + escape_latex(line.quantity) + "} & " + latex_value(line.value) + " & " +
-                       escape_latex(line.meaning) + "\\\\\n";
+                out += "\\texttt{" + levels::latex_escape(line.quantity) + "} & " + latex_value(line.value) + " & " +
+                       levels::latex_escape(line.meaning) + "\\\\\n";
             out += "\\hline\n\\end{tabular}\n";
             return out;
         }

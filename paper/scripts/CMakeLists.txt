@@ -2,7 +2,7 @@
 # quoted in paper/main.tex and the data of Fig. 15. Added by add_subdirectory(scripts) in
 # paper/CMakeLists.txt (or the top level); the table generators are not here.
 
-add_library(paper_support STATIC decimal_text.cpp rre_table.cpp ledger_core.cpp latex_text.cpp)
+add_library(paper_support STATIC decimal_text.cpp rre_table.cpp ledger_core.cpp)
 target_include_directories(paper_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paper_support PUBLIC levels_format)
 target_compile_options(paper_support PRIVATE ${SPH_TOOL_OPTIMIZATION})

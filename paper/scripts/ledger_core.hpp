@@ -14,6 +14,8 @@
 
 namespace paper {
 
+using levels::latex_escape;  // latex_text.hpp
+
 // One row of paper_values.txt.
 struct PaperValue {
     std::string id, table, row, column, case_, var, Np, m, quantity, paper;

@@ -66,7 +66,7 @@ std::string latex_table(const std::string& comment, const std::string& caption, 
                         const std::string& size, const std::string& spec, const std::vector<std::string>& header,
                         const std::vector<std::vector<std::string>>& rows,
                         const std::vector<std::string>& notes = {});
-using paper::latex_escape;
+using levels::latex_escape;
 
 // ---- Orders obtained a posteriori (Tables 3 and 4) --------------------------------------------
 //

@@ -25,6 +25,7 @@
 #include "levels_file.hpp"
 #include "near.hpp"
 #include "precision.hpp"
+#include "program_harness.hpp"
 #include "rre_app.hpp"
 
 using levels::float128;
@@ -124,18 +125,8 @@ std::string levels_text(const Levels& l, bool thomas) {
     return text;
 }
 
-std::vector<std::string> words(const std::string& text) {
-    std::istringstream in(text);
-    std::vector<std::string> out;
-    std::string w;
-    while (in >> w) out.push_back(w);
-    return out;
-}
-
 levels::LevelsTable run_to_table(const std::string& arguments, const std::string& text) {
-    std::istringstream in(text);
-    const std::string out = rre::run(rre::parse_command_line(words(arguments)), levels::read_levels(in, "t.levels"));
-    std::istringstream back(out);
+    std::istringstream back(testing::run_rre(arguments, text));
     return levels::read_levels(back, "out");
 }
 
@@ -201,9 +192,7 @@ TEST_CASE("the --best uncertainty bounds the true error: three cases, both varia
 
 TEST_CASE("rre --best writes one row per variable with the documented columns", "[best]") {
     const std::string text = levels_text<float128>(closed_form(1, 10), false);
-    std::istringstream in(text);
-    const std::string out =
-        rre::run(rre::parse_command_line(words("--best --var psi_mid --var psi_mean")), levels::read_levels(in, "t.levels"));
+    const std::string out = testing::run_rre("--best --var psi_mid --var psi_mean", text);
     std::istringstream lines(out);
     std::vector<std::string> all;
     std::string line;
@@ -213,11 +202,11 @@ TEST_CASE("rre --best writes one row per variable with the documented columns", 
     CHECK(all[0] == "# rre --best --var psi_mid --var psi_mean --orders known --p0 2 --dp 2 -; type float128; digits 36");
     CHECK(all[1] == "# input: test levels; type test; digits 36");
     CHECK(all[4] == "# columns: var Np h m value uncertainty F_s p_U diagnosis");
-    CHECK(words(all[5])[0] == "psi_mid");
-    CHECK(words(all[6])[0] == "psi_mean");
-    CHECK(words(all[5]).size() == 9);
+    CHECK(testing::words(all[5])[0] == "psi_mid");
+    CHECK(testing::words(all[6])[0] == "psi_mean");
+    CHECK(testing::words(all[5]).size() == 9);
     // Pairing of exact solutions with variables.
-    CHECK_THROWS_WITH(rre::parse_command_line(words("--best --var a --var b --exact-column x")),
+    CHECK_THROWS_WITH(rre::parse_command_line(testing::words("--best --var a --var b --exact-column x")),
                       "--best with 2 --var needs as many exact solutions, one per --var in the same order, or none; got 1");
 }
 
@@ -302,13 +291,13 @@ TEST_CASE("rre --gci takes unequal ratios and writes text, Markdown and LaTeX", 
     CHECK(testing::near_relative(p, float128(3) / 2, float128("1e-30")));
     std::istringstream in(text);
     const std::string md =
-        rre::run(rre::parse_command_line(words("--gci --var v --format markdown")), levels::read_levels(in, "t.levels"));
+        rre::run(rre::parse_command_line(testing::words("--gci --var v --format markdown")), levels::read_levels(in, "t.levels"));
     CHECK(md.find("| `convergence` | monotone |") != std::string::npos);
     CHECK(md.find("| `p` | 1.") != std::string::npos);
     CHECK(md.find("\\|eps21/phi1\\|") != std::string::npos);  // a bar inside a cell is escaped
     std::istringstream in2(text);
     const std::string tex =
-        rre::run(rre::parse_command_line(words("--gci --var v --format latex")), levels::read_levels(in2, "t.levels"));
+        rre::run(rre::parse_command_line(testing::words("--gci --var v --format latex")), levels::read_levels(in2, "t.levels"));
     CHECK(tex.find("\\begin{tabular}{lll}") != std::string::npos);
     CHECK(tex.find("\\texttt{GCI\\_fine21}") != std::string::npos);
     CHECK(tex.find("r21\\^{}p") != std::string::npos);
@@ -316,8 +305,8 @@ TEST_CASE("rre --gci takes unequal ratios and writes text, Markdown and LaTeX", 
     // Errors: too few levels, options that --gci does not use.
     const std::string two = "# g\n# columns: h v\n2.0e-1 1.1\n1.0e-1 1.05\n";
     std::istringstream in3(two);
-    CHECK_THROWS_WITH(rre::run(rre::parse_command_line(words("--gci --var v")), levels::read_levels(in3, "t.levels")),
+    CHECK_THROWS_WITH(rre::run(rre::parse_command_line(testing::words("--gci --var v")), levels::read_levels(in3, "t.levels")),
                       "--gci needs three levels, the file has 2 (add levels)");
-    CHECK_THROWS_WITH(rre::parse_command_line(words("--gci --orders apparent")),
+    CHECK_THROWS_WITH(rre::parse_command_line(testing::words("--gci --orders apparent")),
                       "--gci does not use --orders (the procedure estimates its own order from the three finest levels)");
 }

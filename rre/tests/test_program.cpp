@@ -9,25 +9,17 @@
 #include "levels_file.hpp"
 #include "near.hpp"
 #include "precision.hpp"
+#include "program_harness.hpp"
 #include "rre_app.hpp"
 
 using levels::float128;
 using levels::real100;
+using testing::words;
 
 namespace {
 
-std::vector<std::string> words(const std::string& text) {
-    std::istringstream in(text);
-    std::vector<std::string> out;
-    std::string w;
-    while (in >> w) out.push_back(w);
-    return out;
-}
-
 std::string run_on(const std::string& arguments, const std::string& levels_text) {
-    const rre::Options options = rre::parse_command_line(words(arguments));
-    std::istringstream in(levels_text);
-    return rre::run(options, levels::read_levels(in, "t.levels"));
+    return testing::run_rre(arguments, levels_text);
 }
 
 // "ok" or the message main() would print after "rre: error: ", with the exit code in front.

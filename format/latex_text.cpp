@@ -1,6 +1,6 @@
 #include "latex_text.hpp"
 
-namespace paper {
+namespace levels {
 
 std::string latex_escape(const std::string& text) {
     std::string out;
@@ -26,4 +26,4 @@ std::string latex_escape(const std::string& text) {
     return out;
 }
 
-}  // namespace paper
+}  // namespace levels

@@ -1,13 +1,13 @@
-// Text for LaTeX: the one escape every generated .tex file uses (tables, ledger, numbers, the
-// benchmark's report section).
+// Text for LaTeX: the one escape every generated .tex file uses (rre --gci, the tables, the
+// ledger, numbers, the benchmark's report section).
 #pragma once
 
 #include <string>
 
-namespace paper {
+namespace levels {
 
 // Escapes TeX's special characters, and takes |, < and > from math mode: OT1 text fonts have no
 // such glyphs and print others in their place.
 std::string latex_escape(const std::string& text);
 
-}  // namespace paper
+}  // namespace levels
