@@ -3,7 +3,9 @@
 # program `solver` is a thin main, built as <build>/solver (issue 2); the top level gives this
 # directory another binary directory (add_subdirectory(solver solver.dir)) to make room for it.
 
-add_library(sph_solver STATIC levels_run.cpp cli.cpp)
+# levels_run_<type>.cpp: one precision each, compiled in parallel (levels_run_detail.hpp).
+add_library(sph_solver STATIC levels_run.cpp levels_run_double.cpp levels_run_long_double.cpp
+            levels_run_float128.cpp levels_run_50.cpp levels_run_100.cpp cli.cpp)
 target_include_directories(sph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph_solver PUBLIC levels_format Boost::boost Boost::program_options quadmath)
 
