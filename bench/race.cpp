@@ -213,7 +213,9 @@ int run_race(const RaceOptions& options) {
     for (double OperationCost::*field :
          {&OperationCost::add_ns, &OperationCost::multiply_ns, &OperationCost::divide_ns,
           &OperationCost::chained_add_ns, &OperationCost::chained_multiply_ns, &OperationCost::forward_pair_ns,
-          &OperationCost::back_pair_ns})
+          &OperationCost::back_pair_ns, &OperationCost::inline_chained_add_ns,
+          &OperationCost::inline_chained_multiply_ns, &OperationCost::inline_forward_pair_ns,
+          &OperationCost::inline_back_pair_ns})
         cost.*field = cost_median(field);
 
     // ---- RRE against the solve, every case ---------------------------------------------------------
@@ -263,15 +265,20 @@ int run_race(const RaceOptions& options) {
     // back substitution multiply + add, update subtract (crank_nicolson.hpp, folded_step); a step
     // has N_p / 2 rows, and N_p - 1 interior particles move, hence (N_p/2)/(N_p-1) rows per
     // particle-step.
+    // The solver's sweeps use the inline binary128 operations (solver/binary128_arithmetic.hpp), so
+    // beside the floors of the library operations stand the same floors with the inline ones.
     struct Floors {
         double chained, throughput, recurrences;
+        double inline_chained, inline_recurrences;
     };
     auto floors_of = [&](std::size_t intervals) {
         const double n = static_cast<double>(intervals);
         const double rows = (n / 2) / (n - 1);
         return Floors{rows * (3 * cost.chained_add_ns + 2 * cost.chained_multiply_ns),
                       rows * (3 * cost.add_ns + 2 * cost.multiply_ns),
-                      rows * (cost.forward_pair_ns + cost.back_pair_ns)};
+                      rows * (cost.forward_pair_ns + cost.back_pair_ns),
+                      rows * (3 * cost.inline_chained_add_ns + 2 * cost.inline_chained_multiply_ns),
+                      rows * (cost.inline_forward_pair_ns + cost.inline_back_pair_ns)};
     };
 
     // ---- The table ---------------------------------------------------------------------------------
@@ -292,6 +299,10 @@ int run_race(const RaceOptions& options) {
         << fixed(cost.chained_multiply_ns, 2) << "\n"
         << "#    the solver's recurrences: forward y = (a + y) b " << fixed(cost.forward_pair_ns, 2)
         << " per add+multiply, back v = a + b v " << fixed(cost.back_pair_ns, 2) << " per multiply+add\n"
+        << "#    inline operations (solver/binary128_arithmetic.hpp, bit-identical; what the solver's sweeps use),\n"
+        << "#      chained: add " << fixed(cost.inline_chained_add_ns, 2) << ", multiply "
+        << fixed(cost.inline_chained_multiply_ns, 2) << "; recurrences: forward " << fixed(cost.inline_forward_pair_ns, 2)
+        << ", back " << fixed(cost.inline_back_pair_ns, 2) << "\n"
         << "#\n"
         << "# 2. the race (" << options.repeats << " alternating repeats each; ours = sph::solve_level, the solver's path:\n"
         << "#    mirrored half domain, 5 operations per half-domain row and step: 3 add/sub, 2 mul;\n"
@@ -315,7 +326,18 @@ int run_race(const RaceOptions& options) {
         << "#    the sweeps are two first-order recurrences, so 4 of the 5 operations wait for the previous result and\n"
         << "#    cost their latency, not their throughput. floor_throughput_ns = the same count at throughput: a bound\n"
         << "#    only code that overlaps independent chains could approach. recurrences_ns = the two recurrences\n"
-        << "#    measured as such (forward + back pair, the update hidden in their shadow): the nearest proxy.\n";
+        << "#    measured as such (forward + back pair, the update hidden in their shadow): the nearest proxy.\n"
+        << "#    These floors are of the library operations (libgcc soft-fp); the solver's sweeps use the inline ones.\n"
+        << "#    The same floors with the inline operations (floor_inline_ns: 3 chained add + 2 chained multiply;\n"
+        << "#    recurrences_inline_ns: forward + back pair):\n";
+    for (const auto& row : race) {
+        const double n = static_cast<double>(row.intervals);
+        const Floors f = floors_of(row.intervals);
+        const double ours_ns = 1e9 * row.ours_s / (n * (n - 1));
+        out << "#    N_p = " << row.intervals << ": floor_inline_ns " << fixed(f.inline_chained, 2) << ", ours_over_floor_inline "
+            << fixed(ours_ns / f.inline_chained, 3) << "; recurrences_inline_ns " << fixed(f.inline_recurrences, 2)
+            << ", ours_over_recurrences_inline " << fixed(ours_ns / f.inline_recurrences, 3) << "\n";
+    }
     for (const auto& row : race) {
         out << "#    N_p = " << row.intervals << ": psi(1/2) ours " << levels::format_real(row.ours_values.mid)
             << ", baseline " << levels::format_real(row.baseline_values.mid) << ", closed form of the discrete system "
@@ -386,6 +408,9 @@ int run_race(const RaceOptions& options) {
             summary.row({"floor_throughput_ns_" + n, fixed(f.throughput, 1)});
             summary.row({"over_floor_throughput_" + n, fixed(ours_ns / f.throughput, 2)});
             summary.row({"over_recurrences_" + n, fixed(ours_ns / f.recurrences, 2)});
+            summary.row({"floor_inline_ns_" + n, fixed(f.inline_chained, 1)});
+            summary.row({"over_floor_inline_" + n, fixed(ours_ns / f.inline_chained, 2)});
+            summary.row({"over_recurrences_inline_" + n, fixed(ours_ns / f.inline_recurrences, 2)});
             summary.row({"baseline_eps_" + n,
                          fixed(static_cast<double>(abs(row.baseline_values.mid - row.closed_mid) / eps), 0)});
             summary.row({"agree_" + n, row.agree ? "yes" : "no"});
@@ -394,6 +419,8 @@ int run_race(const RaceOptions& options) {
         summary.row({"multiply_ns", fixed(cost.multiply_ns, 1)});
         summary.row({"chained_add_ns", fixed(cost.chained_add_ns, 1)});
         summary.row({"chained_multiply_ns", fixed(cost.chained_multiply_ns, 1)});
+        summary.row({"inline_chained_add_ns", fixed(cost.inline_chained_add_ns, 1)});
+        summary.row({"inline_chained_multiply_ns", fixed(cost.inline_chained_multiply_ns, 1)});
         for (const auto& share : shares) {
             const std::string c = roman(share.case_number);
             auto pct = [&](const Timing& t) { return fixed(100 * t.median_seconds / share.solve_sum, 3); };

@@ -26,6 +26,7 @@ endif()
 
 if(SPH_TESTS)
   add_executable(solver_tests
+    tests/test_binary128_arithmetic.cpp
     tests/test_kernels.cpp
     tests/test_banded_solver.cpp
     tests/test_closed_forms.cpp

@@ -30,19 +30,26 @@
 //   so the result is bit-identical to the 6-operation form (a test checks this). k_r restarts
 //   every `block` rows so that sigma^{k_r} stays far inside the exponent range; each restart
 //   costs one exact multiplication in the forward sweep.
+//   In binary128 the sweeps' operations are the inline ones of binary128_arithmetic.hpp, which
+//   give the library's bits without its per-call overhead; every other type uses its operators.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
+
+#include <boost/multiprecision/float128.hpp>
 
 #include "banded_matrix.hpp"
 #include "banded_solver.hpp"
+#include "binary128_arithmetic.hpp"
 #include "sph_laplacian.hpp"
 
 namespace sph {
@@ -250,55 +257,92 @@ public:
     }
 
 private:
+    // The sweeps' arithmetic. binary128's operators are calls into libgcc's soft-fp; the inline
+    // versions return the same bits (binary128_arithmetic.hpp and its test), several times
+    // faster, and the sweeps keep their values as bit patterns in general registers, where the
+    // inline operations work. Every other type keeps its values and its operators.
+    struct OperatorArithmetic {
+        using Value = Real;
+        static Value load(const Real& x) { return x; }
+        static void store(Real& out, const Value& v) { out = v; }
+        static Value add(const Value& a, const Value& b) { return a + b; }
+        static Value subtract(const Value& a, const Value& b) { return a - b; }
+        static Value multiply(const Value& a, const Value& b) { return a * b; }
+    };
+    struct Binary128Arithmetic {
+        using Value = binary128::Bits;
+        static Value load(const Real& x) {
+            Value v;
+            std::memcpy(&v, &x.backend().value(), sizeof v);
+            return v;
+        }
+        static void store(Real& out, Value v) { std::memcpy(&out.backend().value(), &v, sizeof v); }
+        [[gnu::always_inline]] static Value add(Value a, Value b) { return binary128::add_bits(a, b); }
+        [[gnu::always_inline]] static Value subtract(Value a, Value b) { return binary128::subtract_bits(a, b); }
+        [[gnu::always_inline]] static Value multiply(Value a, Value b) { return binary128::multiply_bits(a, b); }
+    };
+    using Arithmetic = std::conditional_t<std::is_same_v<Real, boost::multiprecision::float128>,
+                                          Binary128Arithmetic, OperatorArithmetic>;
+
     // T u = psi + (dt/2) b by the Thomas algorithm on the half matrix, then psi <- sigma u - psi.
     void six_operation_step() {
+        using A = Arithmetic;
+        using Value = typename A::Value;
         const std::size_t m = half_;
         Real* psi = state_.data();
         Real* y = work_.data();
         const Real* q = reciprocal_pivots_.data();
-        Real carry = (psi[0] + boundary_source_) * q[0];
-        y[0] = carry;
+        const Value sigma = A::load(sigma_);
+        Value carry = A::multiply(A::add(A::load(psi[0]), A::load(boundary_source_)), A::load(q[0]));
+        A::store(y[0], carry);
         for (std::size_t r = 1; r + 1 < m; ++r) {
-            carry = (psi[r] + carry) * q[r];
-            y[r] = carry;
+            carry = A::multiply(A::add(A::load(psi[r]), carry), A::load(q[r]));
+            A::store(y[r], carry);
         }
-        if (m > 1) y[m - 1] = carry = (psi[m - 1] + Real(2) * carry) * q[m - 1];  // mirror row (-2, d)
-        Real u = carry;
-        psi[m - 1] = sigma_ * u - psi[m - 1];
+        if (m > 1) {  // mirror row (-2, d)
+            carry = A::multiply(A::add(A::load(psi[m - 1]), A::multiply(A::load(Real(2)), carry)), A::load(q[m - 1]));
+            A::store(y[m - 1], carry);
+        }
+        Value u = carry;
+        A::store(psi[m - 1], A::subtract(A::multiply(sigma, u), A::load(psi[m - 1])));
         for (std::size_t r = m - 1; r-- > 0;) {
-            u = y[r] + q[r] * u;
-            psi[r] = sigma_ * u - psi[r];
+            u = A::add(A::load(y[r]), A::multiply(A::load(q[r]), u));
+            A::store(psi[r], A::subtract(A::multiply(sigma, u), A::load(psi[r])));
         }
     }
 
     // The same arithmetic with sigma folded into the scaled state: bit-identical results.
     void folded_step() {
+        using A = Arithmetic;
+        using Value = typename A::Value;
         const std::size_t m = half_;
         Real* psi = state_.data();
         Real* y = work_.data();
         const Real* forward = forward_coefficient_.data();
         const Real* back = back_coefficient_.data();
-        Real carry = (psi[0] + boundary_source_) * forward[0];
-        y[0] = carry;
+        const Value restart = A::load(block_restart_factor_);
+        Value carry = A::multiply(A::add(A::load(psi[0]), A::load(boundary_source_)), A::load(forward[0]));
+        A::store(y[0], carry);
         const std::size_t last = m - 1;  // the mirror row, handled after the loop
         std::size_t r = 1;
         while (r < last) {
-            if (r % block_ == 0) carry *= block_restart_factor_;  // exact: a power of two
+            if (r % block_ == 0) carry = A::multiply(carry, restart);  // exact: a power of two
             const std::size_t block_end = std::min(last, (r / block_ + 1) * block_);
             for (; r < block_end; ++r) {
-                carry = (psi[r] + carry) * forward[r];
-                y[r] = carry;
+                carry = A::multiply(A::add(A::load(psi[r]), carry), A::load(forward[r]));
+                A::store(y[r], carry);
             }
         }
         if (m > 1) {
-            if (last % block_ == 0) carry *= block_restart_factor_;
-            y[last] = carry = (psi[last] + Real(2) * carry) * forward[last];
+            if (last % block_ == 0) carry = A::multiply(carry, restart);
+            carry = A::multiply(A::add(A::load(psi[last]), A::multiply(A::load(Real(2)), carry)), A::load(forward[last]));
+            A::store(y[last], carry);
         }
-        Real v = carry;
-        psi[last] = v - psi[last];
+        Value v = carry;
+        A::store(psi[last], A::subtract(v, A::load(psi[last])));
         for (std::size_t row = last; row-- > 0;) {
-            v = y[row] + back[row] * v;
-            psi[row] = v - psi[row];
+            v = A::add(A::load(y[row]), A::multiply(A::load(back[row]), v));
+            A::store(psi[row], A::subtract(v, A::load(psi[row])));
         }
     }
 
