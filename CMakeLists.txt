@@ -54,3 +54,10 @@ add_subdirectory(fuzz)
 add_subdirectory(paper)
 add_subdirectory(studies)
 add_subdirectory(bench)
+
+# What `make paper` builds (the Makefile's programs stamp): the pipeline's programs, not the tests.
+# One target, because the generated Makefile builds the targets named on one command line one
+# after the other, while the dependencies of a single target build in parallel.
+add_custom_target(pipeline_programs)
+add_dependencies(pipeline_programs solver rre table1 table2 table3 table4 table5 ledger numbers best_orders
+                 study_summary crosscheck sph_bench)

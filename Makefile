@@ -20,9 +20,9 @@
 #     and the tables are redone, the solver runs are not.
 #   - Three stamps, built one after the other (never two cmake builds in one tree at once):
 #     $(SOLVER_BUILT) the solver alone, so that its long runs can start before the rest is built;
-#     $(PROGRAMS_BUILT) every program of the pipeline (PIPELINE_TARGETS, the CMake targets; the
-#     fragments add theirs): all that `make paper` builds; $(BUILT) everything, tests included,
-#     for `make check`.
+#     $(PROGRAMS_BUILT) every program of the pipeline (the CMake target pipeline_programs, which
+#     lists them): all that `make paper` builds; $(BUILT) everything, tests included, for
+#     `make check`.
 #   - Programs write their outputs atomically (temporary file, then rename), so an interrupted make
 #     leaves no half-written artifact, and .DELETE_ON_ERROR removes the target of a failed recipe.
 #   - The data rules do not depend on this Makefile: editing it does not rerun the solver. After a
@@ -34,9 +34,9 @@
 #   bench/bench.mk            `make bench`, and the timing file behind Table 2 (issue 5)
 #   studies/studies.mk        the failure studies (issue 6): adds to `deterministic` and `paper`
 # They may use the variables defined below (BUILD, BUILT, PROGRAMS_BUILT, DATA, TABLES, FIGURES,
-# TIMING, SOLVER, RRE, DEPS_BUILD, DEPS_PAPER), append the CMake targets of their programs to
-# PIPELINE_TARGETS (their programs then depend on $(PROGRAMS_BUILT)), and add prerequisites to
-# these targets:
+# TIMING, SOLVER, RRE, DEPS_BUILD, DEPS_PAPER), make their programs depend on $(PROGRAMS_BUILT)
+# (a program of theirs must be in CMakeLists.txt's target pipeline_programs), and add
+# prerequisites to these targets:
 #   check:          their test targets
 #   paper:          their report outputs
 #   deterministic:  any committed text artifact they generate; it must be written under $(DATA) or
@@ -82,8 +82,6 @@ TABLE3 := $(BUILD)/paper/table3
 TABLE4 := $(BUILD)/paper/table4
 TABLE5 := $(BUILD)/paper/table5
 PROGRAMS := $(SOLVER) $(RRE) $(TABLE1) $(TABLE2) $(TABLE3) $(TABLE4) $(TABLE5)
-# The CMake targets of the pipeline's programs other than the solver (the fragments append theirs).
-PIPELINE_TARGETS := rre table1 table2 table3 table4 table5
 
 # ---- The runs of the paper (section 4) ------------------------------------------------------------
 
@@ -218,7 +216,7 @@ $(SOLVER_BUILT): $(BUILD)/CMakeCache.txt $(SOURCES)
 	@touch $@
 
 $(PROGRAMS_BUILT): $(SOLVER_BUILT) $(SOURCES)
-	+$(CMAKE) --build $(BUILD) --target $(sort $(PIPELINE_TARGETS)) -- --no-print-directory
+	+$(CMAKE) --build $(BUILD) --target pipeline_programs -- --no-print-directory
 	@for p in $(PROGRAMS); do [ -f "$$p" ] && [ -x "$$p" ] || { \
 	  echo "make: the build did not produce the program $$p (if it is a directory, the build tree is stale: make clean)" >&2; \
 	  exit 1; }; done

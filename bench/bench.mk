@@ -13,7 +13,7 @@
 # `deterministic`: no timing reaches a committed file. Timings are process CPU time, medians of
 # repeats; the load average is recorded with them (the machine is shared).
 #
-# Uses from the Makefile: BUILD, PROGRAMS_BUILT, PIPELINE_TARGETS, DATA, TABLES, FIGURES, TIMING, SCRIPTS, TIME_TABLES, and from
+# Uses from the Makefile: BUILD, PROGRAMS_BUILT, DATA, TABLES, FIGURES, TIMING, SCRIPTS, TIME_TABLES, and from
 # paper/paper.mk (when present): PAPER, GNUPLOT, PAPER_TOOLS.
 
 BENCH         := $(BUILD)/bench/sph_bench
@@ -40,7 +40,6 @@ WP_FIGURES_PNG  := $(foreach f,$(WP_FIGURE_NAMES),$(FIGURES)/$(f).png)
 # are deliberately not prerequisites, not even order-only ones: make would bring them up to date,
 # i.e. rerun the solver (minutes) whenever it was relinked. sph_bench says so if one is missing.
 
-PIPELINE_TARGETS += sph_bench
 $(BENCH): $(PROGRAMS_BUILT) ;
 
 $(TIMING):

@@ -45,7 +45,6 @@ ASAN_BUILD ?= $(BUILD)-asan
 
 ifdef PROGRAMS_BUILT
 # Inside the top-level Makefile: its stamp of the pipeline's programs builds this one too.
-PIPELINE_TARGETS += crosscheck
 crosscheck-programs: $(PROGRAMS_BUILT)
 $(CROSSCHECK): $(PROGRAMS_BUILT) ;
 crosscheck_setup := | $(DEPS_BUILD)

@@ -23,8 +23,8 @@
 #   PAPER_TABLES_TEX     the table files main.tex inputs (default $(TABLES)/table1..5.tex)
 #   PAPER_LEDGER_TABLES  our Tables 3-5 as text, read by the ledger (default $(TABLES)/table3..5.txt)
 #   PROGRAMS_BUILT       the top-level Makefile's stamp of the pipeline's programs: when it is
-#                        defined, the programs depend on it (their CMake targets are appended to
-#                        PIPELINE_TARGETS, one `cmake --build` for all); otherwise
+#                        defined, the programs depend on it (one `cmake --build` of the CMake
+#                        target pipeline_programs for all); otherwise
 #   PAPER_BUILD_RULE     yes (default): this file builds $(PAPER_PROGRAMS) itself with
 #                        `cmake --build $(BUILD) --target ...`, after PAPER_CMAKE_STAMP
 #                        (default $(BUILD)/CMakeCache.txt) exists; no: someone else does
@@ -70,7 +70,6 @@ ifdef PROGRAMS_BUILT
 # The top-level Makefile builds the pipeline's programs with one `cmake --build` behind its stamp
 # $(PROGRAMS_BUILT); the empty recipe makes make re-read the programs' time stamps afterwards, so
 # an unchanged binary does not redo what depends on it.
-PIPELINE_TARGETS += ledger numbers best_orders
 $(PAPER_PROGRAMS): $(PROGRAMS_BUILT) ;
 else ifeq ($(PAPER_BUILD_RULE),yes)
 # Stand-alone use: one grouped target, one `cmake --build` for the three, never two at once in the

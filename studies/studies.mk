@@ -28,7 +28,6 @@ STUDY_GNUPLOT   ?= gnuplot
 STUDY_SCRIPTS   := paper/scripts
 
 # The top-level SOURCES list, behind the build stamps, covers studies/ too.
-PIPELINE_TARGETS += study_summary numbers
 $(STUDY_SUMMARY): $(PROGRAMS_BUILT) ;
 $(STUDY_NUMBERS): $(PROGRAMS_BUILT)
 
