@@ -29,7 +29,7 @@ struct Options {
     std::optional<levels::Precision> precision;
     std::optional<int> max_m;
     std::optional<std::string> order_tolerance;  // default "0.1"
-    std::optional<std::string> noise_factor;     // default "100"
+    std::optional<std::string> noise_factor;     // default default_noise_factor
     std::optional<std::string> ratio_tolerance;  // default "1e-6"
     bool vars_given = false;
     Mode mode = Mode::table;
