@@ -377,7 +377,7 @@ int run_race(const RaceOptions& options) {
             << sci(share.rre_program.median_seconds, 4) << "  " << pct(share.rre_program) << "\n";
     }
     out << "#    complete = no: case III levels above N_p = 2^" << options.case3_last_level
-        << " were not re-timed (about a minute more);\n"
+        << " were not re-timed (about half a minute more);\n"
         << "#    the sum is then a lower bound and the percentages are upper bounds.\n"
         << "#    per-level solve medians [s]:\n";
     for (const auto& share : shares) {

@@ -13,7 +13,7 @@
 namespace sph {
 
 // Levels are g in N_p = 2^g. Steady cases: 1 <= A <= B <= 20 (N_p up to 1048576, well under a
-// second per level). Case III costs N_p^2 / 2 particle-steps per level, about a minute at g = 15:
+// second per level). Case III costs N_p^2 / 2 particle-steps per level, some 20 s at g = 15:
 // its last level is capped at 16.
 constexpr int min_level = 1;
 constexpr int max_steady_level = 20;
