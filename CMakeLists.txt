@@ -19,7 +19,8 @@ add_compile_options(-Wall -Wextra)
 # Optimization where it pays. The solver, the RRE core and the benchmark keep the build type's
 # -O3. The report tools (tables, ledger, numbers, the studies' summaries, the cross-check driver)
 # parse and print a few thousand numbers per run: at -O1 they compile in half the time, which is
-# most of a clean `make paper` (issue 5), and run as fast to within the noise. rre at -O2: its
+# most of a clean `make paper` (issue 5), and run as fast to within the noise (paper/ and studies/
+# set it for their whole directory, tests included). rre at -O2: its
 # templates for five precisions are the largest file of all (17.7 s at -O3, 12.2 s at -O2).
 set(SPH_TOOL_OPTIMIZATION $<$<CONFIG:Release>:-O1>)
 set(SPH_RRE_OPTIMIZATION $<$<CONFIG:Release>:-O2>)

@@ -3,17 +3,17 @@
 #                            library paper_support (decimal text, rre output lookup)
 #   table1 ... table5        one generator per table of the paper, paper/scripts/tableN.cpp; they
 #                            land in <build>/paper/ (the Makefile runs them from there)
+# Report tools: the top level's -O1 for every target here (CMakeLists.txt, SPH_TOOL_OPTIMIZATION).
+add_compile_options(${SPH_TOOL_OPTIMIZATION})
 add_subdirectory(scripts)
 
 add_library(paper_tables STATIC scripts/table_common.cpp)
 target_include_directories(paper_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
 target_link_libraries(paper_tables PUBLIC paper_support levels_format Boost::program_options)
-target_compile_options(paper_tables PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 foreach(n 1 2 3 4 5)
   add_executable(table${n} scripts/table${n}.cpp)
   target_link_libraries(table${n} PRIVATE paper_tables)
-  target_compile_options(table${n} PRIVATE ${SPH_TOOL_OPTIMIZATION})
   set_target_properties(table${n} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 

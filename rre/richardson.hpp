@@ -119,38 +119,31 @@ Real measured_floor_margin() {
 }
 }  // namespace detail
 
-// Apparent order, Eq. (29)/(35), from three consecutive values at the same m:
-// log(|medium - coarse| / |fine - medium|) / log(q). NA for a zero difference (never trusted)
-// and for differences of opposite sign (the error model U = K h^p has no sign change).
+// An order from the logarithms of two moduli at consecutive levels, coarse then fine:
+// (log|coarse| - log|fine|) / log q. With the differences between levels it is the apparent order,
+// Eq. (29)/(35); with the true errors the effective order, Eq. (25). Logarithms of each modulus
+// separately: their ratio could overflow.
 template <class Real>
-std::optional<Real> apparent_order(const Real& coarse, const Real& medium, const Real& fine, const Real& q) {
-    using std::abs;
-    using std::log;
-    const Real d1 = medium - coarse;
-    const Real d2 = fine - medium;
-    if (d1 == 0 || d2 == 0 || !detail::same_sign(d1, d2)) return std::nullopt;
-    // Logarithms of each modulus separately: their ratio could overflow.
-    return finite_or_na(Real((log(abs(d1)) - log(abs(d2))) / log(q)));
+std::optional<Real> order_from_logs(const Real& log_coarse, const Real& log_fine, const Real& log_q) {
+    return finite_or_na(Real((log_coarse - log_fine) / log_q));
 }
 
-// One Richardson step, Eq. (33)/(36) and Eq. (30): fine + (fine - coarse) / (q^p - 1).
-// NA when q^p - 1 <= 0 (p <= 0 for q > 1), as Eq. (30) requires p_U > 0.
+// One Richardson step, Eq. (33)/(36) and Eq. (30), given the ratio r = q^p of the order it
+// removes: fine + (fine - coarse) / (r - 1). NA when r - 1 <= 0 (p <= 0 for q > 1), as Eq. (30)
+// requires p_U > 0.
 template <class Real>
-std::optional<Real> richardson_step(const Real& coarse, const Real& fine, const Real& q, const Real& p) {
-    using std::pow;
-    if (!(p > 0)) return std::nullopt;
-    const Real denominator = Real(pow(q, p)) - 1;
+std::optional<Real> richardson_step_with_ratio(const Real& coarse, const Real& fine, const Real& ratio) {
+    const Real denominator = ratio - 1;
     if (!(denominator > 0)) return std::nullopt;
     return finite_or_na(Real(fine + (fine - coarse) / denominator));
 }
 
-// Effective order, Eq. (25), from the true errors at two consecutive levels: NA if either is zero.
+// The same step with the order p: r = q^p.
 template <class Real>
-std::optional<Real> effective_order(const Real& error_coarse, const Real& error_fine, const Real& q) {
-    using std::abs;
-    using std::log;
-    if (error_coarse == 0 || error_fine == 0) return std::nullopt;
-    return finite_or_na(Real((log(abs(error_coarse)) - log(abs(error_fine))) / log(q)));
+std::optional<Real> richardson_step(const Real& coarse, const Real& fine, const Real& q, const Real& p) {
+    using std::pow;
+    if (!(p > 0)) return std::nullopt;
+    return richardson_step_with_ratio(coarse, fine, Real(pow(q, p)));
 }
 
 // Checks of the h column (coarse to fine): h positive, no level twice, h strictly decreasing.
@@ -289,10 +282,9 @@ Triangle<Real> compute_values(const std::vector<Real>& values, const Real& q, co
                 const Cell<Real>& fine = t.cells[g][m - 1];
                 const Cell<Real>& coarse = t.cells[g - 1][m - 1];
                 const std::optional<Real>& ratio = orders == Orders::known ? known_ratio : previous_growth[g];
-                // q^p - 1 > 0 is Eq. (30)'s p > 0 for q > 1.
-                if (fine.value && coarse.value && ratio && *ratio - 1 > 0) {
+                if (fine.value && coarse.value && ratio) {
                     const Real r = *ratio;
-                    cell.value = finite_or_na(Real(*fine.value + (*fine.value - *coarse.value) / (r - 1)));
+                    cell.value = richardson_step_with_ratio(*coarse.value, *fine.value, r);
                     if (cell.value) {
                         // Round-off propagation, first order and worst case: V = (r V_f - V_c)/(r - 1),
                         // so n = (r n_f + n_c)/(r - 1) (that is (r+1)/(r-1) times equal inputs'),
@@ -316,21 +308,20 @@ Triangle<Real> compute_values(const std::vector<Real>& values, const Real& q, co
                 if (difference[g] && *difference[g] != 0) log_difference[g] = Real(log(abs(*difference[g])));
             }
             if (cell.error && *cell.error != 0) log_error[g] = Real(log(abs(*cell.error)));
-            // Eq. (35): log(|D1| / |D2|) / log q, the logarithms taken separately (the ratio could
-            // overflow); NA for a zero difference (never trusted) and for differences of opposite
+            // Eq. (35); NA for a zero difference (never trusted) and for differences of opposite
             // sign (the error model U = K h^p has no sign change).
             if (g >= first + 2 && log_difference[g - 1] && log_difference[g] &&
                 detail::same_sign(*difference[g - 1], *difference[g])) {
-                cell.p_U = finite_or_na(Real((*log_difference[g - 1] - *log_difference[g]) / log_q));
+                cell.p_U = order_from_logs(*log_difference[g - 1], *log_difference[g], log_q);
                 if (cell.p_U) {
                     growth[g] = finite_or_na(Real(*difference[g - 1] / *difference[g]));  // q^{p_U}
-                    if (growth[g] && *growth[g] - 1 > 0)
-                        cell.psi_inf = finite_or_na(Real(*cell.value + *difference[g] / (*growth[g] - 1)));  // Eq. (30)
+                    if (growth[g])
+                        cell.psi_inf = richardson_step_with_ratio(*t.cells[g - 1][m].value, *cell.value, *growth[g]);  // Eq. (30)
                     if (cell.psi_inf) cell.U = finite_or_na(Real(*cell.psi_inf - *cell.value));  // Eq. (26)
                 }
             }
             if (g > first && log_error[g - 1] && log_error[g])
-                cell.p_E = finite_or_na(Real((*log_error[g - 1] - *log_error[g]) / log_q));  // Eq. (25)
+                cell.p_E = order_from_logs(*log_error[g - 1], *log_error[g], log_q);  // Eq. (25)
         }
         previous_growth.swap(growth);
     }

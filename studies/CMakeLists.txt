@@ -2,14 +2,15 @@
 # and figure data the report quotes (studies/studies.mk runs it); studies_tests checks, for each
 # study, that rre's diagnosis flags the failure and says `ok` where the method works.
 
+# Report tools: the top level's -O1 for every target here (CMakeLists.txt, SPH_TOOL_OPTIMIZATION).
+add_compile_options(${SPH_TOOL_OPTIMIZATION})
+
 add_library(study_analysis STATIC study_analysis.cpp)
 target_include_directories(study_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(study_analysis PUBLIC levels_format)
-target_compile_options(study_analysis PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 add_executable(study_summary study_summary.cpp)
 target_link_libraries(study_summary PRIVATE study_analysis)
-target_compile_options(study_summary PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 if(SPH_TESTS)
   add_executable(studies_tests

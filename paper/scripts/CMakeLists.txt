@@ -5,19 +5,15 @@
 add_library(paper_support STATIC decimal_text.cpp rre_table.cpp ledger_core.cpp)
 target_include_directories(paper_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(paper_support PUBLIC levels_format)
-target_compile_options(paper_support PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 add_executable(ledger ledger.cpp)
 target_link_libraries(ledger PRIVATE paper_support)
-target_compile_options(ledger PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 add_executable(numbers numbers.cpp)
 target_link_libraries(numbers PRIVATE paper_support)
-target_compile_options(numbers PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 add_executable(best_orders best_orders.cpp)
 target_link_libraries(best_orders PRIVATE paper_support)
-target_compile_options(best_orders PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 if(SPH_TESTS)
   add_executable(paper_scripts_tests tests/test_paper_scripts.cpp)

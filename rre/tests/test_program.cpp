@@ -14,18 +14,15 @@
 
 using levels::float128;
 using levels::real100;
+using testing::run_rre;
 using testing::words;
 
 namespace {
 
-std::string run_on(const std::string& arguments, const std::string& levels_text) {
-    return testing::run_rre(arguments, levels_text);
-}
-
 // "ok" or the message main() would print after "rre: error: ", with the exit code in front.
 std::string outcome(const std::string& arguments, const std::string& levels_text) {
     try {
-        (void)run_on(arguments, levels_text);
+        (void)run_rre(arguments, levels_text);
     } catch (const levels::UsageError& error) {
         return std::string("2 ") + error.what();
     } catch (const levels::InputError& error) {
@@ -62,7 +59,7 @@ const std::string four_levels = polynomial_levels<float128>(float128(1) / 3, 4);
 }  // namespace
 
 TEST_CASE("the output is a levels file with provenance, input line and the documented columns", "[program]") {
-    const std::string out = run_on("t.levels --var v", four_levels);
+    const std::string out = run_rre("t.levels --var v", four_levels);
     const auto lines = lines_of(out);
     REQUIRE(lines.size() == 4 + 10);  // 4 comment lines, rows (g, m) for m = 0 .. g: 1 + 2 + 3 + 4
     CHECK(lines[0] == "# rre --var v --orders known --p0 2 --dp 2 t.levels; type float128; digits 36");
@@ -84,7 +81,7 @@ TEST_CASE("the output is a levels file with provenance, input line and the docum
     std::istringstream again(out);
     const auto table = levels::read_levels(again, "out");
     CHECK(table.rows.size() == 10);
-    CHECK(run_on("t.levels --var v", four_levels) == out);
+    CHECK(run_rre("t.levels --var v", four_levels) == out);
     // Known orders 2, 4 remove both terms: m = 2 is the limit (to round-off).
     const auto value = table.column<float128>("value");
     CHECK(testing::near_relative(value[5], float128(1) / 3, float128(8) * testing::epsilon<float128>()));
@@ -93,43 +90,43 @@ TEST_CASE("the output is a levels file with provenance, input line and the docum
 TEST_CASE("an exact solution adds error, abs_error and p_E; no Np column numbers the levels", "[program]") {
     const std::string text = polynomial_levels<float128>(float128(1) / 3, 4, false);
     const auto column_lines = [](const std::string& out) { return lines_of(out)[3]; };
-    const std::string by_column = run_on("--var v --exact-column exact", text);
+    const std::string by_column = run_rre("--var v --exact-column exact", text);
     CHECK(column_lines(by_column) == "# columns: Np h m value p_U psi_inf U error abs_error p_E diagnosis");
     CHECK(words(lines_of(by_column)[4])[0] == "1");
     CHECK(words(lines_of(by_column).back())[0] == "4");
     // --exact with the same value in full gives the same rows.
-    const std::string by_value = run_on("--var v --exact " + levels::format_real(float128(1) / 3), text);
+    const std::string by_value = run_rre("--var v --exact " + levels::format_real(float128(1) / 3), text);
     const auto a = lines_of(by_column), b = lines_of(by_value);
     CHECK(std::vector<std::string>(a.begin() + 3, a.end()) == std::vector<std::string>(b.begin() + 3, b.end()));
     CHECK(a[0] == "# rre --var v --orders known --p0 2 --dp 2 --exact-column exact -; type float128; digits 36");
 }
 
 TEST_CASE("the working precision follows the digits of the columns read", "[program][precision]") {
-    CHECK_THAT(lines_of(run_on("--var v", four_levels))[0], Catch::EndsWith("; type float128; digits 36"));
+    CHECK_THAT(lines_of(run_rre("--var v", four_levels))[0], Catch::EndsWith("; type float128; digits 36"));
     // 53 digits (real50's round trip) and 103 (real100's).
     const std::string fifty = polynomial_levels<levels::real50>(levels::real50(1) / 3, 4);
-    CHECK_THAT(lines_of(run_on("--var v", fifty))[0], Catch::EndsWith("; type 50; digits 53"));
+    CHECK_THAT(lines_of(run_rre("--var v", fifty))[0], Catch::EndsWith("; type 50; digits 53"));
     const std::string hundred = polynomial_levels<real100>(real100(1) / 3, 4);
-    CHECK_THAT(lines_of(run_on("--var v", hundred))[0], Catch::EndsWith("; type 100; digits 103"));
+    CHECK_THAT(lines_of(run_rre("--var v", hundred))[0], Catch::EndsWith("; type 100; digits 103"));
     // One 40-digit cell (here in the exact column) counts when its column is read, not otherwise.
     std::string one_wide = four_levels;
     const std::string third = levels::format_real(float128(1) / 3);  // the exact column's 36 digits
     one_wide.replace(one_wide.find(third), third.size(), "3.333333333333333333333333333333333333333e-01");
-    CHECK_THAT(lines_of(run_on("--var v", one_wide))[0], Catch::EndsWith("; type float128; digits 36"));
-    CHECK_THAT(lines_of(run_on("--var v --exact-column exact", one_wide))[0], Catch::EndsWith("; type 50; digits 53"));
+    CHECK_THAT(lines_of(run_rre("--var v", one_wide))[0], Catch::EndsWith("; type float128; digits 36"));
+    CHECK_THAT(lines_of(run_rre("--var v --exact-column exact", one_wide))[0], Catch::EndsWith("; type 50; digits 53"));
     // --precision forces a type, but not one narrower than the input.
-    CHECK_THAT(lines_of(run_on("--var v --precision 100", four_levels))[0], Catch::EndsWith("; type 100; digits 103"));
+    CHECK_THAT(lines_of(run_rre("--var v --precision 100", four_levels))[0], Catch::EndsWith("; type 100; digits 103"));
     CHECK(outcome("--var v --precision double", four_levels) ==
           "2 --precision double holds 17 significant digits but column 'h' has 36 (choose a wider type or omit --precision)");
     const std::string seventeen = polynomial_levels<double>(1.0 / 3, 4);
-    CHECK_THAT(lines_of(run_on("--var v --precision double", seventeen))[0], Catch::EndsWith("; type double; digits 17"));
+    CHECK_THAT(lines_of(run_rre("--var v --precision double", seventeen))[0], Catch::EndsWith("; type double; digits 17"));
 }
 
 TEST_CASE("100-digit input is extrapolated in 100 digits", "[program][precision]") {
     using std::abs;
     using std::sqrt;
     const real100 limit = sqrt(real100(2));
-    const std::string out = run_on("--var v", polynomial_levels<real100>(limit, 6));
+    const std::string out = run_rre("--var v", polynomial_levels<real100>(limit, 6));
     std::istringstream in(out);
     const auto table = levels::read_levels(in, "out");
     CHECK(table.max_significant_digits("value") == 103);
@@ -181,7 +178,7 @@ TEST_CASE("the levels must allow the requested extrapolation", "[program][errors
     CHECK(outcome("--var v --max-m 2 --orders apparent", four_levels) ==
           "1 t.levels: --max-m 2 with apparent orders needs 5 levels, the file has 4 (add finer levels or lower --max-m)");
     // --max-m limits the rows: m = 0, 1 only.
-    CHECK(lines_of(run_on("--var v --max-m 1", four_levels)).size() == 4 + 7);
+    CHECK(lines_of(run_rre("--var v --max-m 1", four_levels)).size() == 4 + 7);
 }
 
 TEST_CASE("bad command lines are usage errors", "[program][errors]") {
