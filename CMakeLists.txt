@@ -81,6 +81,36 @@ if(SPH_TESTS)
   foreach(test_program solver_tests rre_tests studies_tests bench_tests)
     set_target_properties(${test_program} PROPERTIES UNITY_BUILD ON)
   endforeach()
+  # Batches of a few files, so that no single translation unit (the solver's tests would be one
+  # of about 30 CPU-s) is the last job of a parallel build.
+  set_target_properties(solver_tests PROPERTIES UNITY_BUILD_BATCH_SIZE 3)
+  set_target_properties(rre_tests PROPERTIES UNITY_BUILD_BATCH_SIZE 4)
+endif()
+
+# Precompiled headers (GCC). Boost.Multiprecision's float128 and mpfr front ends and Boost.Math's
+# constants take 2 to 4 s to parse, in every translation unit that uses a working type: about half
+# the compile time of the programs and tests that do. One precompiled copy, made once per build
+# tree, is reused by every target below. The headers stay self-contained: each one still includes
+# what it uses, and a build without the precompiled copy (another compiler) compiles the same code.
+# GCC takes the copy for any -O level above -O0; were it ever refused, the forced include falls
+# back to a plain one (and -Winvalid-pch says so). Not for binary128_tests: it includes <mpfr.h>
+# with MPFR_WANT_FLOAT128 defined, which must come before any other inclusion.
+option(SPH_PRECOMPILED_HEADERS "Precompile the heavy Boost headers once (GCC)" ON)
+if(SPH_PRECOMPILED_HEADERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_library(heavy_headers OBJECT cmake/heavy_headers.cpp)
+  target_link_libraries(heavy_headers PRIVATE Boost::boost)
+  target_compile_options(heavy_headers PRIVATE -Wno-maybe-uninitialized)
+  target_precompile_headers(heavy_headers PRIVATE <boost/multiprecision/float128.hpp>
+                            <boost/multiprecision/mpfr.hpp> <boost/math/constants/constants.hpp>)
+  set(SPH_HEAVY_HEADER_USERS levels_format sph_solver sph_kernel_identity rre_core rre rre_coverage reference_core
+      crosscheck work_precision_run rre_timing report_support table2 sph_bench)
+  if(SPH_TESTS)
+    list(APPEND SPH_HEAVY_HEADER_USERS solver_tests rre_tests bench_tests studies_tests format_tests
+         report_support_tests reference_tests fuzz_levels_replay)
+  endif()
+  foreach(target_name ${SPH_HEAVY_HEADER_USERS})
+    target_precompile_headers(${target_name} REUSE_FROM heavy_headers)
+  endforeach()
 endif()
 
 # What `make paper` builds (the Makefile's programs stamp): the pipeline's programs, not the tests.

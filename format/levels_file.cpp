@@ -502,7 +502,7 @@ bool needs_quotes(const std::string& cell) {
            std::any_of(cell.begin(), cell.end(), [](char c) { return is_blank_char(c) || c == '"' || c == '\''; });
 }
 
-std::string quoted(const std::string& cell, char quote) {
+std::string quoted_cell(const std::string& cell, char quote) {
     std::string out(1, quote);
     for (char c : cell) {
         if (c == quote) out += quote;
@@ -513,7 +513,7 @@ std::string quoted(const std::string& cell, char quote) {
 
 std::string text_cell(const std::string& raw) {
     const std::string cell = one_line_text(raw);
-    return needs_quotes(cell) ? quoted(cell, '"') : cell;
+    return needs_quotes(cell) ? quoted_cell(cell, '"') : cell;
 }
 
 std::string csv_cell(const std::string& raw) {
@@ -522,7 +522,7 @@ std::string csv_cell(const std::string& raw) {
                        std::none_of(cell.begin(), cell.end(), [](char c) {
                            return c == ',' || c == '"' || c == '\n' || c == '\r' || c == ' ' || c == '\t';
                        });
-    return plain ? cell : quoted(cell, '"');
+    return plain ? cell : quoted_cell(cell, '"');
 }
 
 std::string json_string(const std::string& text) {

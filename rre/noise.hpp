@@ -82,7 +82,7 @@ Coefficients<Real> coefficients(const Triangle<Real>& t) {
 
 // ||a - b|| (b may be empty: ||a||).
 template <class Real>
-Real distance(const std::vector<Real>& a, const std::vector<Real>& b) {
+Real euclidean_distance(const std::vector<Real>& a, const std::vector<Real>& b) {
     using std::sqrt;
     Real sum = 0;
     for (std::size_t j = 0; j < a.size(); ++j) {
@@ -99,9 +99,9 @@ void set_spreads(Triangle<Real>& t, const Coefficients<Real>& w) {
         for (std::size_t m = 0; m < t.cells[g].size(); ++m) {
             Cell<Real>& cell = t.cells[g][m];
             if (w[g][m].empty()) continue;
-            cell.value_spread = distance(w[g][m], std::vector<Real>{});
+            cell.value_spread = euclidean_distance(w[g][m], std::vector<Real>{});
             if (g > 0 && m < w[g - 1].size() && !w[g - 1][m].empty())
-                cell.difference_spread = distance(w[g][m], w[g - 1][m]);
+                cell.difference_spread = euclidean_distance(w[g][m], w[g - 1][m]);
         }
 }
 
@@ -196,7 +196,7 @@ std::vector<Real> estimate_noise_level(const Triangle<Real>& known, const detail
             if (noisy[g] && !w[g][m].empty()) run.push_back(g);
         for (std::size_t a = 0; a < run.size(); ++a)
             for (std::size_t b = a + 1; b < run.size(); ++b) {
-                const Real spread = detail::distance(w[run[b]][m], w[run[a]][m]);
+                const Real spread = detail::euclidean_distance(w[run[b]][m], w[run[a]][m]);
                 if (!(spread > 0)) continue;
                 const int k = run[b];
                 const Real sample = abs(*known.cells[k][m].value - *known.cells[run[a]][m].value) / spread;

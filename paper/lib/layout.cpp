@@ -29,7 +29,7 @@ bool needs_quotes(const std::string& cell) {
     return cell.empty() || cell.find_first_of(" \t\"") != std::string::npos;
 }
 
-std::string quoted(const std::string& cell) {
+std::string quoted_cell(const std::string& cell) {
     if (!needs_quotes(cell)) return cell;
     std::string out = "\"";
     for (const char c : cell) out += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -54,7 +54,7 @@ void TextTable::row(std::vector<std::string> cells) {
     for (auto& cell : cells) {
         if (cell.find_first_of("#\n\r") != std::string::npos)
             throw std::logic_error("TextTable: a cell may not hold '#' or a line break: " + cell);
-        cell = quoted(cell);
+        cell = quoted_cell(cell);
     }
     rows_.push_back(std::move(cells));
 }

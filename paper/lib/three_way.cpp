@@ -26,7 +26,7 @@ TriangleKey parse_key(const std::string& text, const std::string& option) {
     return key;
 }
 
-void bind(const std::vector<std::string>& given, const std::string& option, bool triangle,
+void bind_files(const std::vector<std::string>& given, const std::string& option, bool triangle,
           std::map<std::string, std::string>& files) {
     for (const std::string& item : given) {
         const std::size_t equals = item.find('=');
@@ -60,10 +60,10 @@ void ThreeWayInputs::declare(cli::Options& options) {
 }
 
 void ThreeWayInputs::check() {
-    bind(rre_, "--rre", true, rre_files_);
-    bind(exact_rre_, "--exact-rre", true, exact_rre_files_);
-    bind(levels_, "--levels", false, levels_files_);
-    bind(exact_levels_, "--exact-levels", false, exact_levels_files_);
+    bind_files(rre_, "--rre", true, rre_files_);
+    bind_files(exact_rre_, "--exact-rre", true, exact_rre_files_);
+    bind_files(levels_, "--levels", false, levels_files_);
+    bind_files(exact_levels_, "--exact-levels", false, exact_levels_files_);
 }
 
 std::string ThreeWayInputs::provenance() const {
