@@ -20,10 +20,10 @@
 #     The stamp's recipe runs `cmake --build`, which relinks only what changed; make then re-reads
 #     each program's time stamp, so an unchanged binary reruns nothing. Touching rre/ relinks
 #     build/bin/rre only: the rre outputs and the tables are redone, the solver runs are not.
-#   - Three stamps, built one after the other under a lock (never two cmake builds in one tree at
-#     once, not even from two make runs): the solver alone, so that its long case III run starts
-#     first; the programs of the pipeline (CMake target pipeline_programs): all `make paper`
-#     builds; everything, tests included, for `make check`.
+#   - Three stamps, each one cmake build, under a lock (never two cmake builds in one tree at once,
+#     not even from two make runs): for `make paper`, the solver alone, so that its long case III
+#     run starts first, then the programs of the pipeline (CMake target pipeline_programs); for
+#     `make check`, everything, tests included, in one build that keeps both cores busy.
 #   - Programs write their outputs atomically (temporary file, then rename); .DELETE_ON_ERROR
 #     removes the target of a failed recipe.
 #   - The data rules do not depend on this Makefile: editing it reruns nothing. After changing a
@@ -207,7 +207,7 @@ $(PROGRAMS_BUILT): $(SOLVER_BUILT) $(SOURCES)
 	  exit 1; }; done
 	@touch $@
 
-$(BUILT): $(PROGRAMS_BUILT) $(SOURCES)
+$(BUILT): $(BUILD)/CMakeCache.txt $(SOURCES)
 	+$(BUILD_LOCK) $(CMAKE) --build $(BUILD) -- --no-print-directory
 	@touch $@
 

@@ -29,16 +29,10 @@ set_source_files_properties(kernel_identity_run.cpp PROPERTIES COMPILE_OPTIONS "
 add_executable(kernel_identity kernel_identity_main.cpp)
 target_link_libraries(kernel_identity PRIVATE sph_kernel_identity program_harness)
 
-# cpp_bin_float against mpfr_float for the 50- and 100-digit types, on a case III level.
-# Not built by default (it needs libmpfr-dev and libgmp-dev): `cmake --build B --target solver_backend_timing`.
-find_library(SPH_MPFR_LIBRARY mpfr)
-find_library(SPH_GMP_LIBRARY gmp)
-if(SPH_MPFR_LIBRARY AND SPH_GMP_LIBRARY)
-  add_executable(solver_backend_timing EXCLUDE_FROM_ALL bench/backend_timing.cpp)
-  target_link_libraries(solver_backend_timing PRIVATE sph_solver program_harness ${SPH_MPFR_LIBRARY} ${SPH_GMP_LIBRARY})
-  # Boost 1.74's mpfr.hpp trips -Wmaybe-uninitialized inside its own move constructor.
-  target_compile_options(solver_backend_timing PRIVATE -Wno-maybe-uninitialized)
-endif()
+# cpp_bin_float against mpfr_float for the 50- and 100-digit types, on a case III level. Not built
+# by default: `cmake --build B --target solver_backend_timing`. MPFR comes with levels_format.
+add_executable(solver_backend_timing EXCLUDE_FROM_ALL bench/backend_timing.cpp)
+target_link_libraries(solver_backend_timing PRIVATE sph_solver program_harness)
 
 if(SPH_TESTS)
   # One file per module (kernels, assembly, particles, banded solver, Crank-Nicolson, heat cases,
