@@ -25,3 +25,9 @@ if(SPH_TESTS)
     endif()
   endforeach()
 endif()
+
+# make: two runs in one clone never run cmake in one build tree at once (tests/make/build_lock.sh).
+if(SPH_TESTS)
+  add_test(NAME make.build_lock COMMAND bash ${PROJECT_SOURCE_DIR}/tests/make/build_lock.sh ${PROJECT_SOURCE_DIR})
+  set_tests_properties(make.build_lock PROPERTIES LABELS hostile TIMEOUT 120)
+endif()
