@@ -5,6 +5,7 @@
 #include "atomic_file.hpp"
 #include "errors.hpp"
 #include "levels_file.hpp"
+#include "options.hpp"
 
 namespace report {
 
@@ -53,5 +54,17 @@ Table parse_table(const std::string& text, const std::string& name) {
 bool is_number_syntax(std::string_view token) { return levels::scan_number(token).valid; }
 
 void write_output(const std::string& path, const std::string& text) { levels::write_file_atomically(path, text); }
+
+void TableFiles::declare(cli::Options& options) {
+    options.text("txt", txt, "FILE", "the text twin to write")
+        .text("tex", tex, "FILE", "the LaTeX table to write")
+        .require("txt")
+        .require("tex");
+}
+
+void TableFiles::write(const std::string& twin_text, const std::string& latex) const {
+    write_output(txt, twin_text);
+    write_output(tex, latex);
+}
 
 }  // namespace report

@@ -10,6 +10,9 @@
 namespace levels {
 struct LevelsTable;
 }
+namespace cli {
+class Options;
+}
 
 namespace report {
 
@@ -42,5 +45,15 @@ bool is_number_syntax(std::string_view token);
 
 // Writes `text` to `path` whole or not at all (levels::write_file_atomically); "-" is stdout.
 void write_output(const std::string& path, const std::string& text);
+
+// The two files every table program writes: the text twin (--txt FILE) and the LaTeX table
+// (--tex FILE).
+struct TableFiles {
+    std::string txt, tex;
+    // Declares --txt and --tex on `options`, both required.
+    void declare(cli::Options& options);
+    // Writes both, each whole or not at all.
+    void write(const std::string& twin_text, const std::string& latex) const;
+};
 
 }  // namespace report

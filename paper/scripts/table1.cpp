@@ -13,6 +13,7 @@
 #include "options.hpp"
 #include "program.hpp"
 #include "rre_output.hpp"
+#include "table_io.hpp"
 
 namespace {
 
@@ -22,13 +23,13 @@ constexpr int last_m = 10;
 constexpr std::size_t digits = 3;
 
 int body(const std::vector<std::string>& arguments) {
-    std::string rre_path, txt, tex;
+    std::string rre_path;
+    report::TableFiles files;
     cli::Options options("table1", "usage: table1 --rre FILE --txt FILE --tex FILE",
                          "Table 1: |E| of psi(1/2), case I, known-order RRE, truncated to 3 digits.");
     options.text("rre", rre_path, "FILE", "rre output of case I psi_mid, known orders, with --exact-column")
-        .text("txt", txt, "FILE", "the text twin to write")
-        .text("tex", tex, "FILE", "the LaTeX table to write")
-        .require("rre").require("txt").require("tex");
+        .require("rre");
+    files.declare(options);
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
 
     const report::RreOutput table = report::RreOutput::read(rre_path);
@@ -75,8 +76,7 @@ int body(const std::vector<std::string>& arguments) {
         "this $(h, m)$.",
         "tab:table1", "\\scriptsize\\setlength{\\tabcolsep}{2.5pt}", "l*{" + std::to_string(last_m + 1) + "}{l}", header,
         tex_rows);
-    report::write_output(txt, twin.text());
-    report::write_output(tex, latex);
+    files.write(twin.text(), latex);
     return levels::exit_ok;
 }
 

@@ -61,14 +61,14 @@ std::string rounded(const std::string& number, std::size_t digits) {
 }
 
 int body(const std::vector<std::string>& arguments) {
-    std::string timing, rre_timing, txt, tex;
+    std::string timing, rre_timing;
+    report::TableFiles files;
     cli::Options options("table2", "usage: table2 --timing FILE [--rre-timing FILE] --txt FILE --tex FILE",
                          "Table 2: CPU times per level for case I, from the pipeline's own binary128 run.");
     options.text("timing", timing, "FILE", "the binary128 case I run's timing file (solver --timing)")
         .text("rre-timing", rre_timing, "FILE", "the work_precision program's RRE times per level")
-        .text("txt", txt, "FILE", "the text twin to write")
-        .text("tex", tex, "FILE", "the LaTeX table to write")
-        .require("timing").require("txt").require("tex");
+        .require("timing");
+    files.declare(options);
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
 
     const std::string& source = timing;
@@ -139,8 +139,7 @@ int body(const std::vector<std::string>& arguments) {
         "CPU time (seconds) of the solutions of case~I: solve of $\\psi$, $\\psi_{\\mathrm{mean}}$ and RRE.",
         "tab:table2", "\\small", "rllll",
         {"$N_t$", "$h$", "CPU time ($\\psi$)", "CPU time ($\\psi_{\\mathrm{mean}}$)", "CPU time (RRE)"}, rows, notes);
-    report::write_output(txt, twin.text());
-    report::write_output(tex, latex);
+    files.write(twin.text(), latex);
     return levels::exit_ok;
 }
 

@@ -18,6 +18,7 @@
 #include "options.hpp"
 #include "order_criterion.hpp"
 #include "program.hpp"
+#include "table_io.hpp"
 #include "three_way.hpp"
 
 namespace {
@@ -34,15 +35,13 @@ struct Column {
 };
 
 int body(const std::vector<std::string>& arguments) {
-    std::string txt, tex;
+    report::TableFiles files;
     report::ThreeWayInputs inputs;
     cli::Options options("table3", "usage: table3 --rre II:mean:apparent=FILE --rre II:mean:known=FILE --exact-rre ... "
                                    "--levels II=FILE --exact-levels II=FILE --txt FILE --tex FILE",
                          "Table 3: orders of accuracy of psi_mean for case II, ours beside exact arithmetic.");
     inputs.declare(options);
-    options.text("txt", txt, "FILE", "the text twin to write")
-        .text("tex", tex, "FILE", "the LaTeX table to write")
-        .require("txt").require("tex");
+    files.declare(options);
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
     inputs.check();
 
@@ -106,8 +105,7 @@ int body(const std::vector<std::string>& arguments) {
         "tab:table3", "\\small", "cccccc",
         {"$m$", "$p_m$", "$p_U$", "$p_E$", "$p_U$ measured (exact) at $N_p$", "$p_E$ measured (exact) at $N_p$"}, tex_rows,
         {report::criterion_latex(criterion)});
-    report::write_output(txt, twin.text());
-    report::write_output(tex, latex);
+    files.write(twin.text(), latex);
     return levels::exit_ok;
 }
 

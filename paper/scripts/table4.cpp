@@ -16,6 +16,7 @@
 #include "options.hpp"
 #include "order_criterion.hpp"
 #include "program.hpp"
+#include "table_io.hpp"
 #include "three_way.hpp"
 
 namespace {
@@ -55,15 +56,13 @@ Decided decided(const report::OrderAtM* e, const report::RreOutput& exact, const
 }
 
 int body(const std::vector<std::string>& arguments) {
-    std::string txt, tex;
+    report::TableFiles files;
     report::ThreeWayInputs inputs;
     cli::Options options("table4", "usage: table4 --rre CASE:VAR:ORDERS=FILE... --exact-rre CASE:VAR:ORDERS=FILE... "
                                    "--levels CASE=FILE... --exact-levels CASE=FILE... --txt FILE --tex FILE",
                          "Table 4: orders of accuracy obtained a posteriori, ours beside exact arithmetic.");
     inputs.declare(options);
-    options.text("txt", txt, "FILE", "the text twin to write")
-        .text("tex", tex, "FILE", "the LaTeX table to write")
-        .require("txt").require("tex");
+    files.declare(options);
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
     inputs.check();
 
@@ -123,8 +122,7 @@ int body(const std::vector<std::string>& arguments) {
         "tab:table4", "\\scriptsize\\setlength{\\tabcolsep}{2.5pt}", "lllllllll",
         {"Case", "Var.", "", "Ours", "Resolved", "Exact", "Last", "Miss", "Fig."}, tex_rows,
         {report::criterion_latex(criterion)});
-    report::write_output(txt, twin.text());
-    report::write_output(tex, latex);
+    files.write(twin.text(), latex);
     return levels::exit_ok;
 }
 

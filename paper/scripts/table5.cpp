@@ -21,6 +21,7 @@
 #include "layout.hpp"
 #include "options.hpp"
 #include "program.hpp"
+#include "table_io.hpp"
 #include "three_way.hpp"
 
 namespace {
@@ -55,16 +56,15 @@ std::string sci(Number x, std::size_t digits) {
 }
 
 int body(const std::vector<std::string>& arguments) {
-    std::string txt, tex, require_text;
+    std::string require_text;
+    report::TableFiles files;
     report::ThreeWayInputs inputs;
     cli::Options options("table5", "usage: table5 --rre CASE:mid:known=FILE... --exact-rre CASE:mid:known=FILE... "
                                    "--levels CASE=FILE... --exact-levels CASE=FILE... [--require X] --txt FILE --tex FILE",
                          "Table 5: benchmark solutions of psi(1/2), binary128 and exact-arithmetic errors.");
     inputs.declare(options);
-    options.text("require", require_text, "X", "fail unless every binary128 |E| shown is at most X")
-        .text("txt", txt, "FILE", "the text twin to write")
-        .text("tex", tex, "FILE", "the LaTeX table to write")
-        .require("txt").require("tex");
+    options.text("require", require_text, "X", "fail unless every binary128 |E| shown is at most X");
+    files.declare(options);
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
     inputs.check();
     std::optional<report::Decimal> require;
@@ -142,8 +142,7 @@ int body(const std::vector<std::string>& arguments) {
         "one, and the cell with the smallest guaranteed error (exact-arithmetic $|E|$ plus our binary128 round-off "
         "bound). The smallest binary128 $|E|$ is not a criterion: below the bound its digits are round-off luck.",
         "tab:table5", "\\small", "lll", {"Case", "", "Value"}, tex_rows);
-    report::write_output(txt, twin.text());
-    report::write_output(tex, latex);
+    files.write(twin.text(), latex);
     return levels::exit_ok;
 }
 
