@@ -88,10 +88,12 @@ if(SPH_TESTS)
 endif()
 
 # Precompiled headers (GCC). Boost.Multiprecision's float128 and mpfr front ends and Boost.Math's
-# constants take 2 to 4 s to parse, in every translation unit that uses a working type: about half
-# the compile time of the programs and tests that do. One precompiled copy, made once per build
-# tree, is reused by every target below. The headers stay self-contained: each one still includes
-# what it uses, and a build without the precompiled copy (another compiler) compiles the same code.
+# constants take 2 to 4 s to parse in every translation unit that uses a working type; loading one
+# precompiled copy takes about 0.6 s. The copy is made once per build tree and reused by every
+# target below. The headers stay self-contained: each one still includes what it uses, and a build
+# without the copy (-DSPH_PRECOMPILED_HEADERS=OFF, or another compiler) compiles the same code.
+# Since every file of these targets sees the copy's headers first, file-local helpers need names
+# that no std function has (docs/CONTRIBUTING.md).
 # GCC takes the copy for any -O level above -O0; were it ever refused, the forced include falls
 # back to a plain one (and -Winvalid-pch says so). Not for binary128_tests: it includes <mpfr.h>
 # with MPFR_WANT_FLOAT128 defined, which must come before any other inclusion.
