@@ -62,8 +62,9 @@ GNUPLOT          := gnuplot
 LATEXMK          := latexmk
 CMAKE_BUILD_TYPE := Release
 CTEST_FLAGS      := --output-on-failure -j$(shell nproc 2>/dev/null || echo 2)
-# Two make runs in one clone wait for each other here instead of building in one tree at once.
-BUILD_LOCK       := flock $(BUILD)/.build-lock
+# $(call BUILD_LOCK,DIR): two make runs in one clone wait for each other here instead of building
+# in one tree at once (DIR defaults to BUILD).
+BUILD_LOCK        = flock $(or $(1),$(BUILD))/.build-lock
 
 # ---- Programs (all in build/bin/) -----------------------------------------------------------------
 
@@ -97,6 +98,9 @@ CASES     := 1 2 3
 # cubic spline that the paper's figures show.
 KERNELS   := cubic quartic
 SOLVE_KERNEL := cubic
+# The longest run first: make -j starts jobs in the order of their rules' prerequisites.
+LONGEST_CASE := 3
+STEADY_CASES := 1 2
 VARS      := mid mean
 ORDERS    := known apparent
 ROMAN_1   := I
@@ -107,8 +111,16 @@ LEVELS_2  := 3:16
 LEVELS_3  := 3:15
 # Table 5 fails unless every benchmark solution is this close to the analytical value.
 TABLE5_REQUIRE := 1e-31
-# Fig. 15: a solution is degenerate when p_E < p_m - this (best_orders)
-FIG15_TOLERANCE := 0.5
+
+# The data layout, named once. $(call solver_file,C): the levels file of case C (the solver, in
+# binary128); $(call rre_file,C,VAR,ORDERS): its rre output; $(call reference_file,C) and
+# $(call reference_rre_file,C,VAR,ORDERS): the same in exact arithmetic; $(call
+# solver_timing,C,PRECISION): the CPU seconds of a run's levels (machine-dependent).
+solver_file        = $(DATA)/solver/case$(1)_$(SOLVE_KERNEL).txt
+rre_file           = $(DATA)/rre/case$(1)_$(SOLVE_KERNEL)_$(2)_$(3).txt
+reference_file     = $(DATA)/reference/case$(1).txt
+reference_rre_file = $(DATA)/reference/rre/case$(1)_$(2)_$(3).txt
+solver_timing      = $(TIMING)/solver_case$(1)_$(2).txt
 
 empty :=
 space := $(empty) $(empty)
@@ -116,20 +128,37 @@ comma := ,
 
 # ==== 1. Set-up: Debian packages ==================================================================
 
-# What building and testing need, and what the report needs on top (TeX, gnuplot, pdftoppm).
+# What building and testing need, and what the report needs on top (TeX, gnuplot, pdftoppm, and
+# mpmath for the coverage benchmark's sequences).
 BUILD_PACKAGES := g++ make cmake libboost-dev libboost-program-options-dev libgsl-dev catch2 \
                   libmpfr-dev libgmp-dev clang libclang-rt-14-dev
 PAPER_PACKAGES := gnuplot-nox latexmk texlive-latex-recommended texlive-latex-extra \
                   texlive-fonts-recommended poppler-utils python3-mpmath
-# What `make check` needs on top: pandas and gnuplot, the readers its loader tests use.
+# What `make check` needs on top: pandas and gnuplot, the readers its loader tests use, and mpmath
+# for the regenerated coverage sequences.
 CHECK_PACKAGES := python3-pandas python3-mpmath gnuplot-nox
-DEPS_BUILD := $(STAMPS)/deps-build
-DEPS_PAPER := $(STAMPS)/deps-paper
-DEPS_CHECK := $(STAMPS)/deps-check
+# The goals that need the report's packages, and those that need the checks'; every goal needs the
+# build's.
+PAPER_GOALS := paper deterministic figures $(FIGURES)/% paper/main.pdf readme deps
+CHECK_GOALS := check check-regen check-loaders deps
+
+# One stamp per set of packages that the goals on the command line need together: the packages of
+# a run are checked, and installed, by ONE apt-get run before anything else (never two at once;
+# make runs the recipes of included makefiles in parallel). The lock keeps two make runs from
+# installing at the same time; under it, dpkg-query is asked again, so that the second run finds
+# what the first installed.
+goals         := $(or $(MAKECMDGOALS),$(.DEFAULT_GOAL))
+DEPS_SETS     := build $(if $(filter $(PAPER_GOALS),$(goals)),paper) $(if $(filter $(CHECK_GOALS),$(goals)),check)
+DEPS_PACKAGES := $(sort $(BUILD_PACKAGES) $(if $(filter paper,$(DEPS_SETS)),$(PAPER_PACKAGES)) \
+                   $(if $(filter check,$(DEPS_SETS)),$(CHECK_PACKAGES)))
+DEPS          := $(STAMPS)/deps-$(subst $(space),+,$(strip $(DEPS_SETS)))
+DEPS_LOCK     := flock 9
 
 # $(call install_missing,PACKAGES): installs the packages dpkg does not list as installed, with
-# apt-get when root, else stops with one message naming them. Never prompts (no stdin in CI).
+# one apt-get run when root, else stops with one message naming them. Never prompts (no stdin in
+# CI); waits for another apt run's lock rather than failing.
 define install_missing
+{ $(or $(DEPS_LOCK),:); \
 missing=$$(for p in $(1); do \
     dpkg-query -W -f='$${Status}\n' "$$p" 2>/dev/null | grep -qx 'install ok installed' || echo "$$p"; \
   done | tr '\n' ' '); \
@@ -137,46 +166,32 @@ if [ -n "$$missing" ]; then \
   if [ "$$(id -u)" = 0 ]; then \
     echo "make: installing missing Debian packages: $$missing"; \
     apt-get update </dev/null; \
-    DEBIAN_FRONTEND=noninteractive apt-get install -y $$missing </dev/null; \
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -o DPkg::Lock::Timeout=600 $$missing </dev/null; \
   else \
     echo "make: missing Debian packages: $$missing-- install them as root: apt-get install -y $$missing" >&2; \
     exit 1; \
   fi; \
-fi
+fi; } 9> $(STAMPS)/.deps-lock
 endef
 
-# The stamps are makefiles that this Makefile includes: make brings them up to date (checks and
+# The stamp is a makefile that this Makefile includes: make brings it up to date (checks and
 # installs) before it builds anything else. The check runs again only when this Makefile changes
 # (the package lists live here) or the stamp is gone (make clean).
-$(DEPS_BUILD): Makefile
+$(STAMPS)/deps-%: Makefile
 	@mkdir -p $(@D)
-	@$(call install_missing,$(BUILD_PACKAGES))
-	@echo "# Debian packages checked: $(BUILD_PACKAGES)" > $@
-
-$(DEPS_PAPER): Makefile
-	@mkdir -p $(@D)
-	@$(call install_missing,$(PAPER_PACKAGES))
-	@echo "# Debian packages checked: $(PAPER_PACKAGES)" > $@
-
-$(DEPS_CHECK): Makefile
-	@mkdir -p $(@D)
-	@$(call install_missing,$(CHECK_PACKAGES))
-	@echo "# Debian packages checked: $(CHECK_PACKAGES)" > $@
+	@$(call install_missing,$(DEPS_PACKAGES))
+	@echo "# Debian packages checked: $(DEPS_PACKAGES)" > $@
 
 # PREBUILT=yes: the programs exist already (check-regen's run in build/regen/ uses the main
 # tree's build): no package check, no cmake.
 PREBUILT :=
 NO_DEPS_GOALS := clean help
 ifeq ($(PREBUILT),)
-ifneq ($(filter-out $(NO_DEPS_GOALS),$(or $(MAKECMDGOALS),all)),)
-include $(DEPS_BUILD)
+ifneq ($(filter-out $(NO_DEPS_GOALS),$(goals)),)
+include $(DEPS)
 endif
-ifneq ($(filter paper deps figures $(FIGURES)/% paper/main.pdf readme,$(MAKECMDGOALS)),)
-include $(DEPS_PAPER)
-endif
-ifneq ($(filter check check-loaders deps,$(MAKECMDGOALS)),)
-include $(DEPS_CHECK)
-endif
+else
+DEPS :=
 endif
 
 # ==== 2. Build: CMake in build/, programs in build/bin/ ===========================================
@@ -185,35 +200,48 @@ SOLVER_BUILT   := $(STAMPS)/solver-built
 PROGRAMS_BUILT := $(STAMPS)/programs-built
 BUILT          := $(STAMPS)/built
 
-# The C++ and CMake sources: a build stamp is out of date when one is newer.
-SOURCES := CMakeLists.txt $(shell find format cli solver rre paper crosscheck tests bench fuzz studies \
-             -type f \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' -o -name '*.in' -o -name '*.cmake' \
-             -o -name CMakeLists.txt \) 2>/dev/null | LC_ALL=C sort)
+# The C++ and CMake sources, every one in the tree (git's list of tracked and new files where there
+# is one, else every such file outside the build trees): a build stamp is out of date when one is
+# newer. cmake --build then decides what to recompile.
+SOURCE_PATTERNS := '*.cpp' '*.hpp' '*.h' '*.in' '*.cmake' CMakeLists.txt '*/CMakeLists.txt'
+ifeq ($(PREBUILT),)
+SOURCES := $(shell { git ls-files --cached --others --exclude-standard -- $(SOURCE_PATTERNS) 2>/dev/null \
+             || find . \( -path ./.git -o -path './$(BUILD)*' -o -path ./$(DATA) \) -prune -o -type f \
+                  \( $(patsubst %,-name % -o,$(SOURCE_PATTERNS)) -false \) -print; } | sed 's|^\./||' | LC_ALL=C sort -u)
+endif
 
 ifeq ($(PREBUILT),)
-$(BUILD)/CMakeCache.txt: | $(DEPS_BUILD)
-	@mkdir -p $(BUILD)
-	$(BUILD_LOCK) $(CMAKE) -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(CMAKE_BUILD_TYPE)
+# The C++ build is to this Makefile what a sub-make is: its recipe lines are `+` lines, which make
+# -n and make -q run too, so that they bring the programs up to date and then say what of the
+# pipeline would run.
+$(BUILD)/CMakeCache.txt: | $(DEPS)
+	+@mkdir -p $(BUILD) && $(BUILD_LOCK) $(CMAKE) -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(CMAKE_BUILD_TYPE)
 
-# `+`: cmake's own make joins this make's job server, so the build uses every core.
+# $(call cmake_build,DIR[,TARGET]): cmake's own make joins this make's job server (`+`), so the
+# build uses every core. It gets this make's job flags and nothing else (not -n, not -q), under
+# a lock: never two cmake builds in one tree at once, not even from two make runs.
+cmake_build = MAKEFLAGS='$(filter -j% --jobserver-auth=% --jobserver-fds=%,$(MAKEFLAGS))' \
+  $(call BUILD_LOCK,$(1)) $(CMAKE) --build $(1)$(if $(2), --target $(2)) -- --no-print-directory
+
 $(SOLVER_BUILT): $(BUILD)/CMakeCache.txt $(SOURCES)
-	+$(BUILD_LOCK) $(CMAKE) --build $(BUILD) --target solver -- --no-print-directory
-	@mkdir -p $(@D) && touch $@
+	+@$(call cmake_build,$(BUILD),solver)
+	+@mkdir -p $(@D) && touch $@
 
 $(PROGRAMS_BUILT): $(SOLVER_BUILT) $(SOURCES)
-	+$(BUILD_LOCK) $(CMAKE) --build $(BUILD) --target pipeline_programs -- --no-print-directory
-	@for p in $(PIPELINE_PROGRAMS); do [ -x "$$p" ] || { \
+	+@$(call cmake_build,$(BUILD),pipeline_programs)
+	+@for p in $(PIPELINE_PROGRAMS); do [ -x "$$p" ] || { \
 	  echo "make: the build did not produce $$p (is it in CMakeLists.txt's pipeline_programs?)" >&2; \
-	  exit 1; }; done
-	@touch $@
+	  exit 1; }; done; touch $@
 
 $(BUILT): $(BUILD)/CMakeCache.txt $(SOURCES)
-	+$(BUILD_LOCK) $(CMAKE) --build $(BUILD) -- --no-print-directory
-	@touch $@
+	+@$(call cmake_build,$(BUILD))
+	+@touch $@
 
-# Empty recipes: after a build stamp, make re-reads each program's time stamp.
-$(SOLVER): $(SOLVER_BUILT) ;
-$(PIPELINE_PROGRAMS): $(PROGRAMS_BUILT) ;
+# After a build stamp, make re-reads each program's time stamp: a program the build left alone
+# reruns nothing. The recipe is an empty `+` line, not none: make -n and make -q then re-read the
+# time stamp too, instead of taking every program for new.
+$(SOLVER): $(SOLVER_BUILT) ; @+
+$(PIPELINE_PROGRAMS): $(PROGRAMS_BUILT) ; @+
 else
 $(SOLVER) $(PIPELINE_PROGRAMS):
 	@test -x $@ || { echo "make: PREBUILT=yes but $@ is missing (run make build first)" >&2; exit 1; }
@@ -235,9 +263,8 @@ endef
 # data/solver/caseN_cubic.txt (columns Np h psi_mid psi_mean exact_mid exact_mean) and the CPU
 # seconds of its levels, data/timing/solver_caseN_float128.txt. Case III first: its run is the
 # longest job, and make -j starts jobs in this order.
-SOLVER_FILES := $(foreach c,3 1 2,$(DATA)/solver/case$(c)_$(SOLVE_KERNEL).txt)
-solver_timing = $(TIMING)/solver_case$(1)_$(2).txt
-$(foreach c,$(CASES),$(eval $(call solver_run,$(DATA)/solver/case$(c)_$(SOLVE_KERNEL).txt,\
+SOLVER_FILES := $(foreach c,$(LONGEST_CASE) $(filter-out $(LONGEST_CASE),$(CASES)),$(call solver_file,$(c)))
+$(foreach c,$(CASES),$(eval $(call solver_run,$(call solver_file,$(c)),\
   --case $(ROMAN_$(c)) --kernel $(SOLVE_KERNEL) --levels $(LEVELS_$(c)) --precision float128,,\
   $(call solver_timing,$(c),float128))))
 
@@ -260,10 +287,9 @@ endef
 
 # data/rre/caseN_KERNEL_VAR_ORDERS.txt: rre of psi_VAR with known (Eq. 33) or apparent (Eq. 35-36)
 # orders, with the analytical value from the levels file (|E|, p_E).
-rre_of = $(foreach c,$(1),$(foreach k,$(4),$(foreach v,$(2),$(foreach o,$(3),$(DATA)/rre/case$(c)_$(k)_$(v)_$(o).txt))))
-RRE_FILES := $(call rre_of,$(CASES),$(VARS),$(ORDERS),$(SOLVE_KERNEL))
+RRE_FILES := $(foreach c,$(CASES),$(foreach v,$(VARS),$(foreach o,$(ORDERS),$(call rre_file,$(c),$(v),$(o)))))
 $(foreach c,$(CASES),$(foreach v,$(VARS),$(foreach o,$(ORDERS),$(eval $(call rre_run,\
-  $(DATA)/rre/case$(c)_$(SOLVE_KERNEL)_$(v)_$(o).txt,$(DATA)/solver/case$(c)_$(SOLVE_KERNEL).txt,\
+  $(call rre_file,$(c),$(v),$(o)),$(call solver_file,$(c)),\
   --var psi_$(v) --orders $(o) --exact-column exact_$(v))))))
 
 # ==== 5. The exact-arithmetic reference: data/reference/ =========================================
@@ -271,12 +297,12 @@ $(foreach c,$(CASES),$(foreach v,$(VARS),$(foreach o,$(ORDERS),$(eval $(call rre
 # 100 digits; reference/README.md), and their RRE in 100 digits, the scheme's own discretization
 # error in every cell, without round-off. The ledger's `exact` column.
 
-REFERENCE_FILES := $(foreach c,$(CASES),$(DATA)/reference/case$(c).txt)
-$(foreach c,$(CASES),$(eval $(call solver_run,$(DATA)/reference/case$(c).txt,\
+REFERENCE_FILES := $(foreach c,$(CASES),$(call reference_file,$(c)))
+$(foreach c,$(CASES),$(eval $(call solver_run,$(call reference_file,$(c)),\
   --case $(ROMAN_$(c)) --levels $(LEVELS_$(c)),$(REFERENCE))))
-REFERENCE_RRE_FILES := $(foreach c,$(CASES),$(foreach v,$(VARS),$(foreach o,$(ORDERS),$(DATA)/reference/rre/case$(c)_$(v)_$(o).txt)))
+REFERENCE_RRE_FILES := $(foreach c,$(CASES),$(foreach v,$(VARS),$(foreach o,$(ORDERS),$(call reference_rre_file,$(c),$(v),$(o)))))
 $(foreach c,$(CASES),$(foreach v,$(VARS),$(foreach o,$(ORDERS),$(eval $(call rre_run,\
-  $(DATA)/reference/rre/case$(c)_$(v)_$(o).txt,$(DATA)/reference/case$(c).txt,\
+  $(call reference_rre_file,$(c),$(v),$(o)),$(call reference_file,$(c)),\
   --var psi_$(v) --orders $(o) --exact-column exact_$(v))))))
 
 # ==== 6. Tables: paper/tables/tableN.txt (text twin) and tableN.tex (booktabs) ======================
@@ -289,34 +315,35 @@ TIME_TABLES := $(TABLES)/table2.txt $(TABLES)/table2.tex
 # $(call three_way,CASES,VARS,ORDERS): the --rre/--exact-rre options and their files;
 # $(call levels_inputs,CASES): the --levels/--exact-levels ones.
 three_way_options = $(foreach c,$(1),$(foreach v,$(2),$(foreach o,$(3),\
-  --rre $(ROMAN_$(c)):$(v):$(o)=$(DATA)/rre/case$(c)_cubic_$(v)_$(o).txt \
-  --exact-rre $(ROMAN_$(c)):$(v):$(o)=$(DATA)/reference/rre/case$(c)_$(v)_$(o).txt)))
+  --rre $(ROMAN_$(c)):$(v):$(o)=$(call rre_file,$(c),$(v),$(o)) \
+  --exact-rre $(ROMAN_$(c)):$(v):$(o)=$(call reference_rre_file,$(c),$(v),$(o)))))
 three_way_files = $(foreach c,$(1),$(foreach v,$(2),$(foreach o,$(3),\
-  $(DATA)/rre/case$(c)_cubic_$(v)_$(o).txt $(DATA)/reference/rre/case$(c)_$(v)_$(o).txt)))
-levels_options = $(foreach c,$(1),--levels $(ROMAN_$(c))=$(DATA)/solver/case$(c)_cubic.txt \
-  --exact-levels $(ROMAN_$(c))=$(DATA)/reference/case$(c).txt)
-levels_files = $(foreach c,$(1),$(DATA)/solver/case$(c)_cubic.txt $(DATA)/reference/case$(c).txt)
+  $(call rre_file,$(c),$(v),$(o)) $(call reference_rre_file,$(c),$(v),$(o)))))
+levels_options = $(foreach c,$(1),--levels $(ROMAN_$(c))=$(call solver_file,$(c)) \
+  --exact-levels $(ROMAN_$(c))=$(call reference_file,$(c)))
+levels_files = $(foreach c,$(1),$(call solver_file,$(c)) $(call reference_file,$(c)))
 
-$(TABLES)/table1.txt $(TABLES)/table1.tex &: $(TABLE1) $(DATA)/rre/case1_cubic_mid_known.txt
+# In a grouped rule, $@ is whichever of its targets make asked for: $(basename $@) names the pair.
+$(TABLES)/table1.txt $(TABLES)/table1.tex &: $(TABLE1) $(call rre_file,1,mid,known)
 	@mkdir -p $(@D)
-	$(TABLE1) --rre $(DATA)/rre/case1_cubic_mid_known.txt --txt $(TABLES)/table1.txt --tex $(TABLES)/table1.tex
+	$(TABLE1) --rre $(call rre_file,1,mid,known) --txt $(basename $@).txt --tex $(basename $@).tex
 
 $(TABLES)/table3.txt $(TABLES)/table3.tex &: $(TABLE3) $(call three_way_files,2,mean,$(ORDERS)) $(call levels_files,2)
 	@mkdir -p $(@D)
 	$(TABLE3) $(call three_way_options,2,mean,apparent known) $(call levels_options,2) \
-	  --txt $(TABLES)/table3.txt --tex $(TABLES)/table3.tex
+	  --txt $(basename $@).txt --tex $(basename $@).tex
 
 $(TABLES)/table4.txt $(TABLES)/table4.tex &: $(TABLE4) $(call three_way_files,$(CASES),$(VARS),$(ORDERS)) \
                                              $(call levels_files,$(CASES))
 	@mkdir -p $(@D)
 	$(TABLE4) $(call three_way_options,$(CASES),$(VARS),$(ORDERS)) $(call levels_options,$(CASES)) \
-	  --txt $(TABLES)/table4.txt --tex $(TABLES)/table4.tex
+	  --txt $(basename $@).txt --tex $(basename $@).tex
 
 $(TABLES)/table5.txt $(TABLES)/table5.tex &: $(TABLE5) $(call three_way_files,$(CASES),mid,known) \
                                              $(call levels_files,$(CASES))
 	@mkdir -p $(@D)
 	$(TABLE5) $(call three_way_options,$(CASES),mid,known) $(call levels_options,$(CASES)) \
-	  --require $(TABLE5_REQUIRE) --txt $(TABLES)/table5.txt --tex $(TABLES)/table5.tex
+	  --require $(TABLE5_REQUIRE) --txt $(basename $@).txt --tex $(basename $@).tex
 
 # Fig. 15's data: at each m, the level that decides the order criterion, ours beside exact.
 $(TABLES)/fig15_best_orders.txt: $(BEST_ORDERS) $(call three_way_files,3,$(VARS),known) $(call levels_files,3)
@@ -335,12 +362,13 @@ $(LEDGER_OUTPUTS) &: $(LEDGER) paper/paper_values.txt $(call three_way_files,$(C
 
 # The GSL cross-checks (double precision, independent of our numerics): the program exits 1 when a
 # check fails, after writing the table whose FAIL rows say which.
-CROSSCHECK_LEVELS := $(foreach c,1 2 3,$(DATA)/solver/case$(c)_cubic.txt)
+CROSSCHECK_LEVELS := $(foreach c,$(CASES),$(call solver_file,$(c)))
 $(TABLES)/gsl_crosscheck.txt $(TABLES)/gsl_crosscheck.tex &: $(CROSSCHECK) $(SOLVER) $(RRE) $(CROSSCHECK_LEVELS)
-	@mkdir -p $(@D) $(SCRATCH)/crosscheck
-	$(CROSSCHECK) --solver $(SOLVER) --rre $(RRE) --work $(SCRATCH)/crosscheck \
-	  $(foreach c,1 2 3,--levels-file $(ROMAN_$(c)):cubic:$(DATA)/solver/case$(c)_cubic.txt) \
-	  --txt $(TABLES)/gsl_crosscheck.txt --tex $(TABLES)/gsl_crosscheck.tex
+	@mkdir -p $(@D) $(SCRATCH)
+	work=$$(mktemp -d $(SCRATCH)/crosscheck.XXXXXX) && trap 'rm -rf "$$work"' EXIT && \
+	$(CROSSCHECK) --solver $(SOLVER) --rre $(RRE) --work "$$work" \
+	  $(foreach c,$(CASES),--levels-file $(ROMAN_$(c)):$(SOLVE_KERNEL):$(call solver_file,$(c))) \
+	  --txt $(basename $@).txt --tex $(basename $@).tex
 
 # The paper's headline claims as the ledger judges them: the README's first screen quotes it.
 $(TABLES)/headline.txt: $(SCRIPTS)/headline.sh $(TABLES)/ledger.txt
@@ -397,22 +425,22 @@ ST1_BELOW      := 1e-26
 ST1_CLOSE      := 0.25
 ST1_FAR        := 10
 
-ST1_LEVELS_FILES := $(foreach c,1 2 3,$(foreach p,$(ST1_PRECISIONS_$(c)),$(ST1)/case$(c)_$(p).txt))
+ST1_LEVELS_FILES := $(foreach c,$(CASES),$(foreach p,$(ST1_PRECISIONS_$(c)),$(ST1)/case$(c)_$(p).txt))
 ST1_RRE_FILES    := $(patsubst %.txt,%_mid_known.txt,$(ST1_LEVELS_FILES))
 # The triangle of case C in precision P: ours, or the paper's binary128 run.
-st1_rre = $(if $(filter float128,$(2)),$(DATA)/rre/case$(1)_cubic_mid_known.txt,$(ST1)/case$(1)_$(2)_mid_known.txt)
+st1_rre = $(if $(filter float128,$(2)),$(call rre_file,$(1),mid,known),$(ST1)/case$(1)_$(2)_mid_known.txt)
 st1_precisions = $(filter $(ST1_PRECISIONS_$(1)) float128,$(ST1_ALL_PRECISIONS))
 st1_inputs = $(foreach p,$(call st1_precisions,$(1)),$(call st1_rre,$(1),$(p)))
 st1_labelled = $(foreach p,$(call st1_precisions,$(1)),$(2)$(p)=$(call st1_rre,$(1),$(p)))
 
-$(foreach c,1 2 3,$(foreach p,$(ST1_PRECISIONS_$(c)),$(eval $(call solver_run,$(ST1)/case$(c)_$(p).txt,\
-  --case $(ROMAN_$(c)) --kernel cubic --levels $(ST1_LEVELS_$(c)) --precision $(p),,$(call solver_timing,$(c),$(p))))))
+$(foreach c,$(CASES),$(foreach p,$(ST1_PRECISIONS_$(c)),$(eval $(call solver_run,$(ST1)/case$(c)_$(p).txt,\
+  --case $(ROMAN_$(c)) --kernel $(SOLVE_KERNEL) --levels $(ST1_LEVELS_$(c)) --precision $(p),,$(call solver_timing,$(c),$(p))))))
 
-ST1_SUMMARIES := $(ST1)/summary.txt $(foreach c,1 2 3,$(ST1)/floors_case$(c).txt $(ST1)/orders_case$(c).txt) \
+ST1_SUMMARIES := $(ST1)/summary.txt $(foreach c,$(CASES),$(ST1)/floors_case$(c).txt $(ST1)/orders_case$(c).txt) \
                  $(ST1)/table1_cells.txt $(ST1)/table1_summary.txt
 
-$(ST1)/summary.txt: $(STUDY_SUMMARY) $(foreach c,1 2 3,$(call st1_inputs,$(c)))
-	$(STUDY_SUMMARY) triangles --p0 2 --dp 2 -o $@ $(foreach c,1 2 3,$(call st1_labelled,$(c),c$(c)-))
+$(ST1)/summary.txt: $(STUDY_SUMMARY) $(foreach c,$(CASES),$(call st1_inputs,$(c)))
+	$(STUDY_SUMMARY) triangles --p0 2 --dp 2 -o $@ $(foreach c,$(CASES),$(call st1_labelled,$(c),c$(c)-))
 
 define st1_case_rules
 $(ST1)/floors_case$(1).txt: $(STUDY_SUMMARY) $(call st1_inputs,$(1))
@@ -421,14 +449,14 @@ $(ST1)/floors_case$(1).txt: $(STUDY_SUMMARY) $(call st1_inputs,$(1))
 $(ST1)/orders_case$(1).txt: $(STUDY_SUMMARY) $(call st1_inputs,$(1))
 	$(STUDY_SUMMARY) orders --p0 2 --dp 2 -o $$@ $(call st1_labelled,$(1),)
 endef
-$(foreach c,1 2 3,$(eval $(call st1_case_rules,$(c))))
+$(foreach c,$(CASES),$(eval $(call st1_case_rules,$(c))))
 
 # the cells of the paper's Table 1 that are discretization error, input by failure_studies.tex
 $(ST1)/table1_cells.txt $(ST1)/table1_summary.txt $(TABLES)/failure_studies_table1.tex &: $(STUDY_SUMMARY) \
-    paper/paper_values.txt $(ST1)/case1_100_mid_known.txt $(DATA)/rre/case1_cubic_mid_known.txt
+    paper/paper_values.txt $(ST1)/case1_100_mid_known.txt $(call rre_file,1,mid,known)
 	@mkdir -p $(ST1) $(TABLES)
 	$(STUDY_SUMMARY) table1 --paper paper/paper_values.txt --reference $(ST1)/case1_100_mid_known.txt \
-	  --ours $(DATA)/rre/case1_cubic_mid_known.txt --below $(ST1_BELOW) --close $(ST1_CLOSE) --far $(ST1_FAR) \
+	  --ours $(call rre_file,1,mid,known) --below $(ST1_BELOW) --close $(ST1_CLOSE) --far $(ST1_FAR) \
 	  -o $(ST1)/table1_cells.txt --summary $(ST1)/table1_summary.txt --latex $(TABLES)/failure_studies_table1.tex
 
 ST1_DATA := $(ST1_LEVELS_FILES) $(ST1_RRE_FILES) $(ST1_SUMMARIES)
@@ -448,28 +476,28 @@ ST2_P0_apparent := 2
 ST2_DP_apparent := 2
 ST2_LEVEL    := 4096
 
-ST2_RRE_FILES := $(foreach c,1 2,$(foreach v,$(ST2_VARIANTS),$(ST2)/case$(c)_mid_$(v).txt))
-$(foreach c,1 2,$(foreach v,$(ST2_VARIANTS),$(eval $(call rre_run,$(ST2)/case$(c)_mid_$(v).txt,\
-  $(DATA)/solver/case$(c)_cubic.txt,--var psi_mid --p0 $(ST2_P0_$(v)) --dp $(ST2_DP_$(v)) --exact-column exact_mid))))
+ST2_RRE_FILES := $(foreach c,$(STEADY_CASES),$(foreach v,$(ST2_VARIANTS),$(ST2)/case$(c)_mid_$(v).txt))
+$(foreach c,$(STEADY_CASES),$(foreach v,$(ST2_VARIANTS),$(eval $(call rre_run,$(ST2)/case$(c)_mid_$(v).txt,\
+  $(call solver_file,$(c)),--var psi_mid --p0 $(ST2_P0_$(v)) --dp $(ST2_DP_$(v)) --exact-column exact_mid))))
 
 # The triangle of case C for variant V: the paper's rre outputs for known and apparent orders.
-st2_file = $(if $(filter known apparent,$(2)),$(DATA)/rre/case$(1)_cubic_mid_$(2).txt,$(ST2)/case$(1)_mid_$(2).txt)
+st2_file = $(if $(filter known apparent,$(2)),$(call rre_file,$(1),mid,$(2)),$(ST2)/case$(1)_mid_$(2).txt)
 st2_variants := known apparent $(ST2_VARIANTS)
 
 define st2_case_rules
 $(ST2)/level_case$(1).txt: $(STUDY_SUMMARY) $(foreach v,$(st2_variants),$(call st2_file,$(1),$(v)))
 	$(STUDY_SUMMARY) level --Np $(ST2_LEVEL) -o $$@ $(foreach v,$(st2_variants),$(v)=$(call st2_file,$(1),$(v)))
 endef
-$(foreach c,1 2,$(eval $(call st2_case_rules,$(c))))
+$(foreach c,$(STEADY_CASES),$(eval $(call st2_case_rules,$(c))))
 
 # One summary per variant: each has its own a-priori orders.
 define st2_summary_rule
 $(ST2)/summary_case$(1)_$(2).txt: $(STUDY_SUMMARY) $(call st2_file,$(1),$(2))
 	$(STUDY_SUMMARY) triangles --p0 $(ST2_P0_$(2)) --dp $(ST2_DP_$(2)) -o $$@ c$(1)-$(2)=$(call st2_file,$(1),$(2))
 endef
-$(foreach c,1 2,$(foreach v,$(st2_variants),$(eval $(call st2_summary_rule,$(c),$(v)))))
+$(foreach c,$(STEADY_CASES),$(foreach v,$(st2_variants),$(eval $(call st2_summary_rule,$(c),$(v)))))
 
-ST2_DATA := $(ST2_RRE_FILES) $(foreach c,1 2,$(ST2)/level_case$(c).txt \
+ST2_DATA := $(ST2_RRE_FILES) $(foreach c,$(STEADY_CASES),$(ST2)/level_case$(c).txt \
               $(foreach v,$(st2_variants),$(ST2)/summary_case$(c)_$(v).txt))
 
 # ---- Study 3: jittered particles ------------------------------------------------------------------
@@ -479,10 +507,10 @@ ST3            := $(STUDIES)/jitter
 ST3_AMPLITUDES := 0.01 0.1 0.3
 ST3_LEVELS_FILES := $(foreach a,$(ST3_AMPLITUDES),$(ST3)/case1_jitter$(a).txt)
 $(foreach a,$(ST3_AMPLITUDES),$(eval $(call solver_run,$(ST3)/case1_jitter$(a).txt,\
-  --case I --kernel cubic --levels 3:14 --precision float128 --jitter $(a) --seed 1)))
+  --case I --kernel $(SOLVE_KERNEL) --levels 3:14 --precision float128 --jitter $(a) --seed 1)))
 
-ST3_INPUTS := $(DATA)/rre/case1_cubic_mid_known.txt $(ST3_LEVELS_FILES:.txt=_mid_known.txt)
-ST3_LABELLED := A0=$(DATA)/rre/case1_cubic_mid_known.txt \
+ST3_INPUTS := $(call rre_file,1,mid,known) $(ST3_LEVELS_FILES:.txt=_mid_known.txt)
+ST3_LABELLED := A0=$(call rre_file,1,mid,known) \
                 $(foreach a,$(ST3_AMPLITUDES),A$(a)=$(ST3)/case1_jitter$(a)_mid_known.txt)
 
 $(ST3)/summary.txt: $(STUDY_SUMMARY) $(ST3_INPUTS)
@@ -509,8 +537,8 @@ $(foreach r,$(ST4_RUNS),$(eval $(call solver_run,$(ST4)/case1_$(r).txt,\
 $(foreach g,$(ST4_FIELD_LEVELS),$(eval $(call solver_run,$(ST4)/field_quintic_$(g).txt,\
   --case I --kernel quintic --levels $(g):$(g) --precision float128 --field)))
 
-ST4_INPUTS := $(DATA)/rre/case1_cubic_mid_known.txt $(ST4_LEVELS_FILES:.txt=_mid_known.txt)
-ST4_LABELLED := cubic_K1=$(DATA)/rre/case1_cubic_mid_known.txt \
+ST4_INPUTS := $(call rre_file,1,mid,known) $(ST4_LEVELS_FILES:.txt=_mid_known.txt)
+ST4_LABELLED := cubic_K1=$(call rre_file,1,mid,known) \
                 $(foreach r,$(ST4_RUNS),$(r)=$(ST4)/case1_$(r)_mid_known.txt)
 
 $(ST4)/summary.txt: $(STUDY_SUMMARY) $(ST4_INPUTS)
@@ -530,15 +558,15 @@ ST5_DT_64    := 0.015625
 ST5_DT_1024  := 0.0009765625
 ST5_LEVELS_FILES := $(foreach n,$(ST5_STEPS),$(ST5)/case3_dt$(n).txt)
 $(foreach n,$(ST5_STEPS),$(eval $(call solver_run,$(ST5)/case3_dt$(n).txt,\
-  --case III --kernel cubic --levels 3:11 --precision float128 --dt $(ST5_DT_$(n)))))
+  --case III --kernel $(SOLVE_KERNEL) --levels 3:11 --precision float128 --dt $(ST5_DT_$(n)))))
 
 $(ST5)/cn_floor_dt%.txt: $(STUDY_SUMMARY)
 	@mkdir -p $(@D)
 	$(STUDY_SUMMARY) cn-floor --steps $* -o $@
 
-ST5_INPUTS := $(DATA)/rre/case3_cubic_mid_known.txt $(ST5_LEVELS_FILES:.txt=_mid_known.txt)
+ST5_INPUTS := $(call rre_file,3,mid,known) $(ST5_LEVELS_FILES:.txt=_mid_known.txt)
 $(ST5)/summary.txt: $(STUDY_SUMMARY) $(ST5_INPUTS)
-	$(STUDY_SUMMARY) triangles --p0 2 --dp 2 -o $@ dt_h=$(DATA)/rre/case3_cubic_mid_known.txt \
+	$(STUDY_SUMMARY) triangles --p0 2 --dp 2 -o $@ dt_h=$(call rre_file,3,mid,known) \
 	  $(foreach n,$(ST5_STEPS),dt$(n)=$(ST5)/case3_dt$(n)_mid_known.txt)
 
 # rre --best on the dt = 1/64 levels: the uncertainty it reports beside the true error
@@ -555,11 +583,11 @@ ST6_RATIOS   := 1 4
 st6_ratio_option = $(if $(filter 1,$(1)),,--time-steps-per-h $(1))
 ST6_LEVELS_FILES := $(foreach r,$(ST6_RATIOS),$(ST6)/case3_step_R$(r).txt)
 $(foreach r,$(ST6_RATIOS),$(eval $(call solver_run,$(ST6)/case3_step_R$(r).txt,\
-  --case III --kernel cubic --levels 3:11 --precision float128 --initial step $(call st6_ratio_option,$(r)))))
+  --case III --kernel $(SOLVE_KERNEL) --levels 3:11 --precision float128 --initial step $(call st6_ratio_option,$(r)))))
 
-ST6_INPUTS := $(DATA)/rre/case3_cubic_mid_known.txt $(ST6_LEVELS_FILES:.txt=_mid_known.txt)
+ST6_INPUTS := $(call rre_file,3,mid,known) $(ST6_LEVELS_FILES:.txt=_mid_known.txt)
 $(ST6)/summary.txt: $(STUDY_SUMMARY) $(ST6_INPUTS)
-	$(STUDY_SUMMARY) triangles --p0 2 --dp 2 -o $@ sine=$(DATA)/rre/case3_cubic_mid_known.txt \
+	$(STUDY_SUMMARY) triangles --p0 2 --dp 2 -o $@ sine=$(call rre_file,3,mid,known) \
 	  $(foreach r,$(ST6_RATIOS),step_R$(r)=$(ST6)/case3_step_R$(r)_mid_known.txt)
 
 ST6_DATA := $(ST6_LEVELS_FILES) $(ST6_LEVELS_FILES:.txt=_mid_known.txt) $(ST6)/summary.txt
@@ -585,7 +613,7 @@ PYTHON         := /usr/bin/python3
 # a rule that reads one sequence file names it here, so that make knows where it comes from.
 $(COVERAGE_DATA): $(COVERAGE)/generate.py
 	$(PYTHON) $(COVERAGE)/generate.py $(COVERAGE)/data
-$(COVERAGE)/data/heun_logistic_double.txt: $(COVERAGE_DATA) ;
+$(COVERAGE)/data/heun_logistic_double.txt: $(COVERAGE_DATA) ; @+
 
 $(COVERAGE_TABLE) $(TABLES)/rre_coverage.tex &: $(RRE_COVERAGE) $(COVERAGE_DATA)
 	$(RRE_COVERAGE) --data $(COVERAGE)/data -o $(COVERAGE_TABLE) --tex $(TABLES)/rre_coverage.tex
@@ -598,13 +626,16 @@ $(COVERAGE_TABLE) $(TABLES)/rre_coverage.tex &: $(RRE_COVERAGE) $(COVERAGE_DATA)
 # study 1's runs in the other precisions), |E| against CPU seconds for plain refinement and RRE
 # (the RRE's own cost measured in-process), the cost-to-target table and the report's section.
 WP_RUNS   := $(foreach c,$(CASES),$(foreach p,$(call st1_precisions,$(c)),$(c):$(p)))
-wp_levels = $(if $(filter float128,$(2)),$(DATA)/solver/case$(1)_$(SOLVE_KERNEL).txt,$(ST1)/case$(1)_$(2).txt)
+wp_levels = $(if $(filter float128,$(2)),$(call solver_file,$(1)),$(ST1)/case$(1)_$(2).txt)
 wp_pair   = $(call wp_levels,$(word 1,$(subst :, ,$(1))),$(word 2,$(subst :, ,$(1))))=$(call \
               solver_timing,$(word 1,$(subst :, ,$(1))),$(word 2,$(subst :, ,$(1))))
 WP_POINTS := $(TIMING)/work_precision.txt
 WP_RRE    := $(TIMING)/rre_timing.txt
 WP_COSTS  := $(TIMING)/work_precision_costs.txt
 WP_TEX    := $(TABLES)/work_precision.tex
+# Every machine-dependent output: never committed, never compared.
+MACHINE_DEPENDENT := $(foreach r,$(WP_RUNS),$(call solver_timing,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r))))) \
+                     $(WP_POINTS) $(WP_RRE) $(WP_COSTS) $(WP_TEX) $(TIME_TABLES)
 $(WP_POINTS) $(WP_RRE) $(WP_COSTS) $(WP_TEX) &: $(WORK_PRECISION) $(subst =, ,$(foreach r,$(WP_RUNS),$(call wp_pair,$(r))))
 	@mkdir -p $(TIMING) $(TABLES)
 	$(WORK_PRECISION) $(foreach r,$(WP_RUNS),--run $(call wp_pair,$(r))) --points $(WP_POINTS) \
@@ -620,14 +651,14 @@ $(TIME_TABLES) &: $(TABLE2) $(call solver_timing,1,float128) $(WP_RRE)
 # $(call figure,NAME,DATA...): paper/scripts/NAME.gp draws NAME from the data files, given in the
 # order the script takes them (its header says what each is); it loads figlib.gp and the shared
 # files listed in FIGURE_LIBS_NAME. The extension of the output picks the terminal. gnuplot writes
-# a temporary file that is renamed when it succeeded.
+# a temporary file of a name of its own (two make runs in one clone never share one), renamed when
+# it succeeded.
 define figure
 FIGURE_NAMES += $(1)
-$(FIGURES)/$(1).pdf $(FIGURES)/$(1).png: $(SCRIPTS)/$(1).gp $(SCRIPTS)/figlib.gp $(FIGURE_LIBS_$(1)) $(2) | $(DEPS_PAPER)
+$(FIGURES)/$(1).pdf $(FIGURES)/$(1).png: $(SCRIPTS)/$(1).gp $(SCRIPTS)/figlib.gp $(FIGURE_LIBS_$(1)) $(2) | $(DEPS)
 	@mkdir -p $$(@D)
-	$(GNUPLOT) -c $(SCRIPTS)/$(1).gp $(2) $$(basename $$@).tmp$$(suffix $$@) \
-	  || { rm -f $$(basename $$@).tmp$$(suffix $$@); exit 1; }
-	mv -f $$(basename $$@).tmp$$(suffix $$@) $$@
+	temp=$$$$(mktemp --suffix=.tmp$$(suffix $$@) $$(basename $$@).XXXXXX) && \
+	  { $(GNUPLOT) -c $(SCRIPTS)/$(1).gp $(2) "$$$$temp" && mv -f "$$$$temp" $$@ || { rm -f "$$$$temp"; exit 1; }; }
 endef
 FIGURE_NAMES :=
 
@@ -638,7 +669,7 @@ FIG_ERROR  := fig03_case1_mid_error fig05_case2_mid_error fig07_case3_mid_error 
 FIG_ORDERS := fig04_case1_mid_orders fig06_case2_mid_orders fig08_case3_mid_orders \
               fig10_case1_mean_orders fig12_case2_mean_orders fig14_case3_mean_orders
 # figNN_caseC_VAR_KIND: word 2 is caseC, word 3 is VAR
-fig_rre = $(DATA)/rre/$(word 2,$(subst _, ,$(1)))_cubic_$(word 3,$(subst _, ,$(1)))_$(2).txt
+fig_rre = $(call rre_file,$(patsubst case%,%,$(word 2,$(subst _, ,$(1)))),$(word 3,$(subst _, ,$(1))),$(2))
 $(foreach f,$(FIG_ERROR),$(eval FIGURE_LIBS_$(f) := $(SCRIPTS)/errorplot.gp))
 $(foreach f,$(FIG_ORDERS),$(eval FIGURE_LIBS_$(f) := $(SCRIPTS)/ordersplot.gp))
 $(foreach f,$(FIG_ERROR),$(eval $(call figure,$(f),$(call fig_rre,$(f),known))))
@@ -648,14 +679,14 @@ $(eval $(call figure,fig_ledger_table1,$(TABLES)/fig_ledger_table1.txt))
 $(eval $(call figure,fig_coverage_ratios,$(COVERAGE_TABLE)))
 
 # The failure studies' figures
-$(eval $(call figure,fig_study1_precision,$(foreach c,1 2 3,$(ST1)/floors_case$(c).txt $(ST1)/orders_case$(c).txt)))
+$(eval $(call figure,fig_study1_precision,$(foreach c,$(CASES),$(ST1)/floors_case$(c).txt $(ST1)/orders_case$(c).txt)))
 $(eval $(call figure,fig_study1_table1_cells,$(ST1)/table1_cells.txt))
 $(eval $(call figure,fig_study2_wrong_orders,$(ST2)/level_case1.txt))
-$(eval $(call figure,fig_study3_jitter,$(ST3)/column0.txt $(DATA)/rre/case1_cubic_mid_known.txt \
+$(eval $(call figure,fig_study3_jitter,$(ST3)/column0.txt $(call rre_file,1,mid,known) \
   $(ST3)/case1_jitter0.1_mid_known.txt))
 $(eval $(call figure,fig_study4_kernels,$(ST4)/column0.txt $(ST4_FIELD_FILES)))
 $(eval $(call figure,fig_study5_fixed_dt,$(ST5)/case3_dt64_mid_known.txt $(ST5)/cn_floor_dt64.txt \
-  $(ST5)/case3_dt1024_mid_known.txt $(ST5)/cn_floor_dt1024.txt $(DATA)/rre/case3_cubic_mid_known.txt))
+  $(ST5)/case3_dt1024_mid_known.txt $(ST5)/cn_floor_dt1024.txt $(call rre_file,3,mid,known)))
 $(eval $(call figure,fig_study6_step,$(ST6)/case3_step_R1_mid_known.txt $(ST6)/case3_step_R4_mid_known.txt))
 
 # The work-precision charts (timings)
@@ -667,8 +698,10 @@ FIGURES_PNG := $(foreach f,$(FIGURE_NAMES),$(FIGURES)/$(f).png)
 
 # ==== 11. The report: paper/main.pdf =================================================================
 # latexmk works in a scratch directory under build/ (its auxiliary files never touch the source
-# tree); the finished PDF is copied beside main.tex under a temporary name and renamed.
-# \TablesDir and \FiguresDir tell main.tex where the generated files are.
+# tree), under a lock (two make runs in one clone take turns); the finished PDF is copied beside
+# main.tex under a temporary name of its own and renamed. \TablesDir and \FiguresDir tell main.tex
+# where the generated files are, as paths from paper/ (latexmk runs there), so that no directory
+# above the clone, a name with a space in it say, reaches TeX.
 
 LATEX_DIR := $(BUILD)/paper-latex
 REPORT_INPUTS := $(FIGURES_PDF) $(DET_TABLES) $(TIME_TABLES) $(REPORT_TABLES) $(STUDIES_TABLES) $(WP_TEX) \
@@ -676,17 +709,18 @@ REPORT_INPUTS := $(FIGURES_PDF) $(DET_TABLES) $(TIME_TABLES) $(REPORT_TABLES) $(
 
 # The title page's commit, date and tool versions: rewritten only when they change.
 BUILD_INFO := $(BUILD)/report/build_info.tex
+# `+`: make -n and make -q run it too, and then ask of main.pdf whether the file changed.
 $(BUILD_INFO): FORCE
-	@bash $(SCRIPTS)/build_info.sh $@
+	+@bash $(SCRIPTS)/build_info.sh $@
 FORCE:
 
-paper/main.pdf: paper/main.tex $(REPORT_INPUTS) $(BUILD_INFO) | $(DEPS_PAPER)
+from_paper = $(shell realpath -m --relative-to=paper '$(1)')
+paper/main.pdf: paper/main.tex $(REPORT_INPUTS) $(BUILD_INFO) | $(DEPS)
 	@mkdir -p $(LATEX_DIR)
-	cd paper && $(LATEXMK) -pdf -interaction=nonstopmode -halt-on-error -quiet \
-	  -outdir=$(abspath $(LATEX_DIR)) \
-	  -usepretex='\def\TablesDir{$(abspath $(TABLES))}\def\FiguresDir{$(abspath $(FIGURES))}\def\BuildInfoFile{$(abspath $(BUILD_INFO))}' main.tex
-	cp -f $(LATEX_DIR)/main.pdf paper/main.tmp.pdf
-	mv -f paper/main.tmp.pdf $@
+	flock $(LATEX_DIR).lock bash -c 'cd paper && $(LATEXMK) -pdf -interaction=nonstopmode -halt-on-error -quiet \
+	  -outdir=$(call from_paper,$(LATEX_DIR)) -usepretex="\def\TablesDir{$(call from_paper,$(TABLES))}\def\FiguresDir{$(call \
+	  from_paper,$(FIGURES))}\def\BuildInfoFile{$(call from_paper,$(BUILD_INFO))}" main.tex \
+	  && temp=$$(mktemp main.XXXXXX.tmp.pdf) && cp -f $(call from_paper,$(LATEX_DIR))/main.pdf "$$temp" && mv -f "$$temp" main.pdf'
 
 # ==== 12. Goals ======================================================================================
 
@@ -695,7 +729,7 @@ paper/main.pdf: paper/main.tex $(REPORT_INPUTS) $(BUILD_INFO) | $(DEPS_PAPER)
 
 all: build
 build: $(BUILT)
-deps: $(DEPS_BUILD) $(DEPS_PAPER) $(DEPS_CHECK)
+deps: $(DEPS)
 data: $(SOLVER_FILES) $(RRE_FILES)
 tables: $(DET_TABLES) $(TIME_TABLES) $(REPORT_TABLES)
 studies: $(STUDIES_DATA) $(STUDIES_TABLES)
@@ -719,15 +753,18 @@ check-ctest: $(BUILT)
 # then compares it with the committed tree. The machine-dependent outputs (the timings, Table 2) are
 # made there too, for check-loaders, and are not compared: whatever git ignores under data/ and
 # paper/tables/, in either tree, is left out of the comparison.
+# The sub-make finds the programs by a path relative to the copy (a clone's absolute path may hold a
+# space, which make cannot take in a file name). Under make -n the copy is made too (`+`), so that
+# the sub-make can say what it would regenerate.
 COMMITTED_OUTPUTS := $(DATA) $(TABLES) $(COVERAGE)/data $(COVERAGE_TABLE)
 check-regen: $(BUILT)
-	rm -rf $(REGEN)
-	mkdir -p $(REGEN)
-	if [ -d .git ]; then git ls-files -z; else find . -path ./build -prune -o -type f -print0; fi \
+	+@rm -rf $(REGEN) && mkdir -p $(REGEN) && \
+	{ if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then git ls-files -z; \
+	  else find . -path './$(BUILD)' -prune -o -type f -print0; fi; } \
 	  | grep -zv '^\(\./\)\?\($(subst $(space),\|,$(COMMITTED_OUTPUTS))\)\(/\|$$\)' \
 	  | xargs -0 cp --parents -t $(REGEN)
-	+$(MAKE) -C $(REGEN) --no-print-directory PREBUILT=yes BUILD=$(abspath $(BUILD)) \
-	  SCRATCH=$(abspath $(REGEN))/.scratch deterministic $(TIME_TABLES) $(WP_POINTS)
+	+$(MAKE) -C $(REGEN) --no-print-directory PREBUILT=yes BUILD=$(shell realpath -m --relative-to='$(REGEN)' '$(BUILD)') \
+	  SCRATCH=.scratch deterministic $(TIME_TABLES) $(WP_POINTS)
 	{ find $(DATA) $(TABLES) -mindepth 1 \( -type d -printf '%p/\n' -o -printf '%p\n' \); \
 	  cd $(REGEN) && find $(DATA) $(TABLES) -mindepth 1 \( -type d -printf '%p/\n' -o -printf '%p\n' \); } \
 	  | { git check-ignore --no-index --stdin 2>/dev/null || true; } | sed 's|/$$||; s|.*/||' | sort -u > $(REGEN).exclude
@@ -743,10 +780,10 @@ check-regen: $(BUILT)
 LOADED_TABLES = $(sort $(wildcard $(addprefix $(REGEN)/,$(DATA)/solver/*.txt $(DATA)/rre/*.txt $(DATA)/reference/*.txt \
                   $(DATA)/reference/rre/*.txt $(STUDIES)/*/*.txt $(TIMING)/*.txt)) \
                   $(addprefix $(REGEN)/,$(foreach n,1 2 3 4 5,$(TABLES)/table$(n).txt) $(TABLES)/ledger.txt))
-check-loaders: check-regen | $(DEPS_CHECK)
+check-loaders: check-regen | $(DEPS)
 	/usr/bin/python3 tests/loaders/load_tables.py $(LOADED_TABLES)
-	bash tests/loaders/gnuplot_header.sh $(DATA)/rre/case1_cubic_mid_known.txt abs_error
-	bash tests/loaders/gnuplot_header.sh $(DATA)/rre/case3_cubic_mid_apparent.txt p_U
+	bash tests/loaders/gnuplot_header.sh $(call rre_file,1,mid,known) abs_error
+	bash tests/loaders/gnuplot_header.sh $(call rre_file,3,mid,apparent) p_U
 
 # README.md quotes generated files verbatim between marker lines (paper/scripts/readme_quotes.sh
 # says which lines); the quotes must match the committed files, which check-regen compares.
@@ -774,9 +811,9 @@ hostile: $(BUILT)
 # committed corpus once through the fuzzing binary (ASan + UBSan).
 FUZZ_BUILD := $(BUILD)-fuzz
 FUZZ_TIME  := 20
-fuzz-build: | $(DEPS_BUILD)
-	@test -f $(FUZZ_BUILD)/CMakeCache.txt || $(CMAKE) -S fuzz -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++
-	+flock $(FUZZ_BUILD)/.build-lock $(CMAKE) --build $(FUZZ_BUILD)
+fuzz-build: | $(DEPS)
+	+@test -f $(FUZZ_BUILD)/CMakeCache.txt || $(CMAKE) -S fuzz -B $(FUZZ_BUILD) -DCMAKE_CXX_COMPILER=clang++
+	+@$(call cmake_build,$(FUZZ_BUILD))
 fuzz: fuzz-build
 	@mkdir -p $(FUZZ_BUILD)/corpus $(FUZZ_BUILD)/artifacts
 	$(FUZZ_BUILD)/fuzz_levels -max_total_time=$(FUZZ_TIME) -print_final_stats=1 \
@@ -786,9 +823,9 @@ fuzz-replay: fuzz-build
 
 # The whole test suite built with -DSPH_SANITIZE=ON (ASan + UBSan, no recovery) in its own tree.
 ASAN_BUILD := $(BUILD)-asan
-check-sanitize: | $(DEPS_BUILD)
-	$(CMAKE) -S . -B $(ASAN_BUILD) -DSPH_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
-	+flock $(ASAN_BUILD)/.build-lock $(CMAKE) --build $(ASAN_BUILD)
+check-sanitize: | $(DEPS)
+	+@$(CMAKE) -S . -B $(ASAN_BUILD) -DSPH_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	+@$(call cmake_build,$(ASAN_BUILD))
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(CTEST) $(CTEST_FLAGS)
 
@@ -804,10 +841,10 @@ BENCH_REPORT  := $(TIMING)/bench_report.txt
 bench: $(BUILT) $(TIME_TABLES) $(WP_COSTS) $(SOLVER_FILES)
 	$(SPH_BENCH) race --data $(DATA) -o $(BENCH_RACE) --summary $(BENCH_SUMMARY) --repeats $(BENCH_REPEATS)
 	$(SPH_BENCH) steady -o $(BENCH_STEADY)
+	temp=$$(mktemp $(BENCH_REPORT).XXXXXX.tmp) && \
 	{ cat $(BENCH_RACE); echo; cat $(BENCH_STEADY); echo; echo "# ---- Table 2 ($(TABLES)/table2.txt) ----"; \
 	  cat $(TABLES)/table2.txt; echo; echo "# ---- Cost of reaching a target error ($(WP_COSTS)) ----"; cat $(WP_COSTS); \
-	  } > $(BENCH_REPORT).tmp.txt
-	mv -f $(BENCH_REPORT).tmp.txt $(BENCH_REPORT)
+	  } > "$$temp" && mv -f "$$temp" $(BENCH_REPORT)
 	@echo "make bench: results in $(BENCH_RACE) and $(BENCH_STEADY); report in $(BENCH_REPORT)"
 
 # ==== 15. Housekeeping ================================================================================
@@ -815,8 +852,7 @@ bench: $(BUILT) $(TIME_TABLES) $(WP_COSTS) $(SOLVER_FILES)
 # Committed artifacts (data/, the deterministic tables) stay; build outputs go, and so do the
 # temporary files an interrupted program or recipe may have left.
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(FIGURES) $(TIME_TABLES) $(WP_TEX) $(TIMING) \
-	  paper/main.pdf paper/main.tmp.pdf
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(FIGURES) $(MACHINE_DEPENDENT) $(TIMING) paper/main.pdf
 	find . -path ./.git -prune -o -type f \( -name '*.tmp.*' -o -name '.sphrre-*.tmp' \) -print -delete
 
 help:

@@ -26,8 +26,13 @@ if(SPH_TESTS)
   endforeach()
 endif()
 
-# make: two runs in one clone never run cmake in one build tree at once (tests/make/build_lock.sh).
+# The Makefile, run against stand-ins for the tools its recipes call (tests/make/): two runs in one
+# clone never run cmake in one build tree at once (build_lock); a goal's Debian packages come in
+# one apt-get run, never two at once (deps_install); an edit in any source folder reaches the
+# build (sources_rebuild).
 if(SPH_TESTS)
-  add_test(NAME make.build_lock COMMAND bash ${PROJECT_SOURCE_DIR}/tests/make/build_lock.sh ${PROJECT_SOURCE_DIR})
-  set_tests_properties(make.build_lock PROPERTIES LABELS hostile TIMEOUT 120)
+  foreach(make_test build_lock deps_install sources_rebuild)
+    add_test(NAME make.${make_test} COMMAND bash ${PROJECT_SOURCE_DIR}/tests/make/${make_test}.sh ${PROJECT_SOURCE_DIR})
+    set_tests_properties(make.${make_test} PROPERTIES LABELS hostile TIMEOUT 300)
+  endforeach()
 endif()
