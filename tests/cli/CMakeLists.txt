@@ -29,9 +29,10 @@ endif()
 # The Makefile, run against stand-ins for the tools its recipes call (tests/make/): two runs in one
 # clone never run cmake in one build tree at once (build_lock); a goal's Debian packages come in
 # one apt-get run, never two at once (deps_install); an edit in any source folder reaches the
-# build (sources_rebuild).
+# build (sources_rebuild); two make paper runs at once in a clone under a path with a space both
+# succeed, and make -q and make -n then say that nothing is left to do (concurrent_paper).
 if(SPH_TESTS)
-  foreach(make_test build_lock deps_install sources_rebuild)
+  foreach(make_test build_lock deps_install sources_rebuild concurrent_paper)
     add_test(NAME make.${make_test} COMMAND bash ${PROJECT_SOURCE_DIR}/tests/make/${make_test}.sh ${PROJECT_SOURCE_DIR})
     set_tests_properties(make.${make_test} PROPERTIES LABELS hostile TIMEOUT 300)
   endforeach()

@@ -10,6 +10,7 @@ source_dir=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/standins.sh"
 work=$(mktemp -d)
+unset MAKEFLAGS MFLAGS MAKELEVEL  # makes of their own, not sub-makes of the one running the tests
 trap 'rm -rf "$work"' EXIT
 
 tree=$work/tree build=$work/build
@@ -19,7 +20,6 @@ standins_install "$work/bin"
 export STANDIN_LOG=$work/calls.log
 STANDIN_PROGRAMS=$(standin_programs "$tree" "$build")
 export STANDIN_PROGRAMS PATH=$work/bin:$PATH
-unset MAKEFLAGS MFLAGS MAKELEVEL
 
 stamps="$build/stamps/programs-built $build/stamps/built"
 build_calls() {  # runs make on the build stamps; prints the targets of its cmake --build calls

@@ -7,7 +7,8 @@
 #                                 outside its build trees) to DEST, keeping their relative paths
 #
 # The stand-ins log one line per call to $STANDIN_LOG. STANDIN_PROGRAMS lists what the stand-in
-# cmake "builds" (empty executables in DIR/bin, left alone when they exist).
+# cmake "builds" (empty executables in DIR/bin, left alone when they exist); gnuplot takes
+# STANDIN_GNUPLOT_SECONDS (0.2 unless set) for each figure.
 
 standins_install() {
     local bin=$1
@@ -29,15 +30,17 @@ echo 'install ok installed'
 EOF
     cat > "$bin/gnuplot" <<'EOF'
 #!/usr/bin/env bash
-# gnuplot -c SCRIPT DATA... OUT: checks that the script and the data exist, takes a moment, writes OUT.
+# gnuplot -c SCRIPT DATA... OUT: checks that the script and the data exist, writes OUT.
 echo "gnuplot $*" >> "$STANDIN_LOG"
 [[ $1 == -c ]] || { echo "gnuplot stand-in: expected -c SCRIPT" >&2; exit 2; }
 shift
 args=("$@")
 out=${args[-1]}
 for f in "${args[@]:0:${#args[@]}-1}"; do [[ -f $f ]] || { echo "gnuplot stand-in: no file $f" >&2; exit 1; }; done
-sleep 0.2
-echo "stand-in figure" > "$out"
+# gnuplot opens its output first (set output) and writes it while it draws.
+exec 3> "$out"
+sleep "${STANDIN_GNUPLOT_SECONDS:-0.2}"
+echo "stand-in figure" >&3
 EOF
     cat > "$bin/latexmk" <<'EOF'
 #!/usr/bin/env bash
