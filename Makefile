@@ -9,23 +9,40 @@
 #   make help       the other targets
 #
 # One file, in sections by stage. Make names every file; every program is a leaf that takes its
-# inputs and outputs as explicit paths ($^, $@) and runs from the top of the tree, so the
-# provenance lines it writes read the same wherever the tree is. Each kind of rule has one macro:
-# solver_run, rre_run, figure, numbers_file. Style after The Turing Way's CSV_Wrangling Makefile:
+# inputs and outputs as explicit paths and runs from the top of the tree, so the provenance lines it
+# writes read the same wherever the tree is. Style after The Turing Way's CSV_Wrangling Makefile:
 # path variables at the top, one rule per artifact with its generator as a prerequisite, grouped
 # targets (&:) for programs that write several files, .DELETE_ON_ERROR, no prompts.
 #
+# What is written once:
+#   - the data layout: the path functions solver_file, rre_file, reference_file,
+#     reference_rre_file and solver_timing (section 0), which every rule and option list calls;
+#   - the kinds of rule that recur, as templates expanded with $(eval $(call ...)): solver_run,
+#     rre_run, numbers_file and figure; three more that one study each uses (st1_case_rules,
+#     st2_case_rules, st2_summary_rule); install_missing, the package check's recipe;
+#   - about twenty small functions (three_way_options, levels_files, st1_inputs, ...), each
+#     beside the rules that use it, which build option lists and file lists from the layout.
+#
 # How the DAG stays minimal:
-#   - Every program under build/bin/ depends on a build stamp through a rule with an empty recipe.
-#     The stamp's recipe runs `cmake --build`, which relinks only what changed; make then re-reads
-#     each program's time stamp, so an unchanged binary reruns nothing. Touching rre/ relinks
-#     build/bin/rre only: the rre outputs and the tables are redone, the solver runs are not.
+#   - The Debian packages: one stamp per set of goals, checked and installed by one apt-get run
+#     before anything else (section 1).
+#   - Every program under build/bin/ depends on a build stamp. A stamp is out of date when a C++
+#     or CMake source of the tree is newer (git's list of files); its recipe runs `cmake --build`,
+#     which recompiles and relinks only what changed; make then re-reads each program's time
+#     stamp, so an unchanged binary reruns nothing. Touching rre/ relinks build/bin/rre only: the
+#     rre outputs and the tables are redone, the solver runs are not.
 #   - Three stamps, each one cmake build, under a lock (never two cmake builds in one tree at once,
 #     not even from two make runs): for `make paper`, the solver alone, so that its long case III
 #     run starts first, then the programs of the pipeline (CMake target pipeline_programs); for
 #     `make check`, everything, tests included, in one build that keeps both cores busy.
-#   - Programs write their outputs atomically (temporary file, then rename); .DELETE_ON_ERROR
-#     removes the target of a failed recipe.
+#   - make -n and make -q tell what would run: the C++ build is a sub-make to them (its recipe
+#     lines are `+` lines, which they run), and the rest they only list or question. Right after a
+#     complete `make paper`, `make -q paper` returns 0 and `make -n paper` lists one line, the
+#     check of the report's title-page facts (build_info.sh, which rewrites its file only when the
+#     facts change).
+#   - Programs write their outputs atomically (temporary file, then rename); recipes that write
+#     a file themselves use a temporary name of their own (mktemp), so that two make runs in one
+#     clone never share one; .DELETE_ON_ERROR removes the target of a failed recipe.
 #   - The data rules do not depend on this Makefile: editing it reruns nothing. After changing a
 #     run's arguments below, remove the files concerned (or `make -B paper`).
 
@@ -132,11 +149,12 @@ comma := ,
 # mpmath for the coverage benchmark's sequences).
 BUILD_PACKAGES := g++ make cmake libboost-dev libboost-program-options-dev libgsl-dev catch2 \
                   libmpfr-dev libgmp-dev clang libclang-rt-14-dev
-PAPER_PACKAGES := gnuplot-nox latexmk texlive-latex-recommended texlive-latex-extra \
+PAPER_PACKAGES := gnuplot-nox fonts-urw-base35 latexmk texlive-latex-recommended texlive-latex-extra \
                   texlive-fonts-recommended poppler-utils python3-mpmath
-# What `make check` needs on top: pandas and gnuplot, the readers its loader tests use, and mpmath
-# for the regenerated coverage sequences.
-CHECK_PACKAGES := python3-pandas python3-mpmath gnuplot-nox
+# What `make check` needs on top: pandas and gnuplot, the readers its loader tests use, mpmath for
+# the regenerated coverage sequences, and the figures' font (Helvetica is URW's Nimbus Sans here),
+# with which gnuplot redraws the README's figure byte for byte.
+CHECK_PACKAGES := python3-pandas python3-mpmath gnuplot-nox fonts-urw-base35
 # The goals that need the report's packages, and those that need the checks'; every goal needs the
 # build's.
 PAPER_GOALS := paper deterministic figures $(FIGURES)/% paper/main.pdf readme deps
@@ -326,7 +344,7 @@ levels_files = $(foreach c,$(1),$(call solver_file,$(c)) $(call reference_file,$
 # In a grouped rule, $@ is whichever of its targets make asked for: $(basename $@) names the pair.
 $(TABLES)/table1.txt $(TABLES)/table1.tex &: $(TABLE1) $(call rre_file,1,mid,known)
 	@mkdir -p $(@D)
-	$(TABLE1) --rre $(call rre_file,1,mid,known) --txt $(basename $@).txt --tex $(basename $@).tex
+	$(TABLE1) --rre $(word 2,$^) --txt $(basename $@).txt --tex $(basename $@).tex
 
 $(TABLES)/table3.txt $(TABLES)/table3.tex &: $(TABLE3) $(call three_way_files,2,mean,$(ORDERS)) $(call levels_files,2)
 	@mkdir -p $(@D)
@@ -643,8 +661,7 @@ $(WP_POINTS) $(WP_RRE) $(WP_COSTS) $(WP_TEX) &: $(WORK_PRECISION) $(subst =, ,$(
 
 # Table 2: the CPU seconds of case I's levels (binary128) and of its RRE.
 $(TIME_TABLES) &: $(TABLE2) $(call solver_timing,1,float128) $(WP_RRE)
-	$(TABLE2) --timing $(call solver_timing,1,float128) --rre-timing $(WP_RRE) \
-	  --txt $(TABLES)/table2.txt --tex $(TABLES)/table2.tex
+	$(TABLE2) --timing $(word 2,$^) --rre-timing $(word 3,$^) --txt $(basename $@).txt --tex $(basename $@).tex
 
 # ==== 10. Figures: paper/figures/NAME.pdf (and .png on request) ====================================
 
@@ -658,7 +675,8 @@ FIGURE_NAMES += $(1)
 $(FIGURES)/$(1).pdf $(FIGURES)/$(1).png: $(SCRIPTS)/$(1).gp $(SCRIPTS)/figlib.gp $(FIGURE_LIBS_$(1)) $(2) | $(DEPS)
 	@mkdir -p $$(@D)
 	temp=$$$$(mktemp --suffix=.tmp$$(suffix $$@) $$(basename $$@).XXXXXX) && \
-	  { $(GNUPLOT) -c $(SCRIPTS)/$(1).gp $(2) "$$$$temp" && mv -f "$$$$temp" $$@ || { rm -f "$$$$temp"; exit 1; }; }
+	  { $(GNUPLOT) -c $(SCRIPTS)/$(1).gp $(2) "$$$$temp" && chmod a+r "$$$$temp" && mv -f "$$$$temp" $$@ \
+	    || { rm -f "$$$$temp"; exit 1; }; }
 endef
 FIGURE_NAMES :=
 
@@ -720,12 +738,13 @@ paper/main.pdf: paper/main.tex $(REPORT_INPUTS) $(BUILD_INFO) | $(DEPS)
 	flock $(LATEX_DIR).lock bash -c 'cd paper && $(LATEXMK) -pdf -interaction=nonstopmode -halt-on-error -quiet \
 	  -outdir=$(call from_paper,$(LATEX_DIR)) -usepretex="\def\TablesDir{$(call from_paper,$(TABLES))}\def\FiguresDir{$(call \
 	  from_paper,$(FIGURES))}\def\BuildInfoFile{$(call from_paper,$(BUILD_INFO))}" main.tex \
-	  && temp=$$(mktemp main.XXXXXX.tmp.pdf) && cp -f $(call from_paper,$(LATEX_DIR))/main.pdf "$$temp" && mv -f "$$temp" main.pdf'
+	  && temp=$$(mktemp main.XXXXXX.tmp.pdf) && cp -f $(call from_paper,$(LATEX_DIR))/main.pdf "$$temp" \
+	  && chmod a+r "$$temp" && mv -f "$$temp" main.pdf'
 
 # ==== 12. Goals ======================================================================================
 
 .PHONY: all deps build data tables studies figures paper deterministic check check-ctest check-regen \
-        check-readme check-loaders check-sanitize FORCE crosscheck hostile fuzz fuzz-build fuzz-replay readme bench clean help
+        check-readme check-loaders check-sanitize check-includes FORCE crosscheck hostile fuzz fuzz-build fuzz-replay readme bench clean help
 
 all: build
 build: $(BUILT)
@@ -757,6 +776,8 @@ check-ctest: $(BUILT)
 # space, which make cannot take in a file name). Under make -n the copy is made too (`+`), so that
 # the sub-make can say what it would regenerate.
 COMMITTED_OUTPUTS := $(DATA) $(TABLES) $(COVERAGE)/data $(COVERAGE_TABLE)
+README_FIGURE        := docs/figures/ledger_table1.png
+README_FIGURE_SOURCE := $(FIGURES)/fig_ledger_table1.png
 check-regen: $(BUILT)
 	+@rm -rf $(REGEN) && mkdir -p $(REGEN) && \
 	{ if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then git ls-files -z; \
@@ -764,7 +785,7 @@ check-regen: $(BUILT)
 	  | grep -zv '^\(\./\)\?\($(subst $(space),\|,$(COMMITTED_OUTPUTS))\)\(/\|$$\)' \
 	  | xargs -0 cp --parents -t $(REGEN)
 	+$(MAKE) -C $(REGEN) --no-print-directory PREBUILT=yes BUILD=$(shell realpath -m --relative-to='$(REGEN)' '$(BUILD)') \
-	  SCRATCH=.scratch deterministic $(TIME_TABLES) $(WP_POINTS)
+	  SCRATCH=.scratch deterministic $(TIME_TABLES) $(WP_POINTS) $(README_FIGURE_SOURCE)
 	{ find $(DATA) $(TABLES) -mindepth 1 \( -type d -printf '%p/\n' -o -printf '%p\n' \); \
 	  cd $(REGEN) && find $(DATA) $(TABLES) -mindepth 1 \( -type d -printf '%p/\n' -o -printf '%p\n' \); } \
 	  | { git check-ignore --no-index --stdin 2>/dev/null || true; } | sed 's|/$$||; s|.*/||' | sort -u > $(REGEN).exclude
@@ -772,7 +793,8 @@ check-regen: $(BUILT)
 	diff -r -X $(REGEN).exclude $(TABLES) $(REGEN)/$(TABLES)
 	diff -r $(COVERAGE)/data $(REGEN)/$(COVERAGE)/data
 	diff $(COVERAGE_TABLE) $(REGEN)/$(COVERAGE_TABLE)
-	@echo "check-regen: $(COMMITTED_OUTPUTS) regenerate byte-identically"
+	cmp $(README_FIGURE) $(REGEN)/$(README_FIGURE_SOURCE)
+	@echo "check-regen: $(COMMITTED_OUTPUTS) $(README_FIGURE) regenerate byte-identically"
 
 # Every text table loads in one call of the usual readers: pandas (column names and row count checked
 # against the file's own lines) and gnuplot (a column read by its header name). pandas reads the
@@ -793,9 +815,10 @@ check-readme:
 	bash $(SCRIPTS)/readme_quotes.sh check README.md
 
 # Refreshes the quotes and the figure of README.md (a maintainer's step after the results change):
-# the figure is the PNG of fig_ledger_table1, committed under docs/figures/.
-readme: $(README_QUOTES) $(FIGURES)/fig_ledger_table1.png
-	cp -f $(FIGURES)/fig_ledger_table1.png docs/figures/ledger_table1.png
+# the figure is the PNG of fig_ledger_table1, committed under docs/figures/ (check-regen redraws and
+# compares it).
+readme: $(README_QUOTES) $(README_FIGURE_SOURCE)
+	cp -f $(README_FIGURE_SOURCE) $(README_FIGURE)
 	bash $(SCRIPTS)/readme_quotes.sh update README.md
 
 # `make crosscheck`: rerun the GSL checks and show the table.
@@ -829,6 +852,13 @@ check-sanitize: | $(DEPS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  $(CTEST) $(CTEST_FLAGS)
 
+# Every target built once without the precompiled headers (at -O0: only the compile matters), so
+# that a missing #include cannot hide behind the forced include of the precompiled copy.
+NOPCH_BUILD := $(BUILD)-nopch
+check-includes: | $(DEPS)
+	+@$(CMAKE) -S . -B $(NOPCH_BUILD) -DSPH_PRECOMPILED_HEADERS=OFF -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O0
+	+@$(call cmake_build,$(NOPCH_BUILD))
+
 # ==== 14. The benchmark: make bench (bench/README.md) ==============================================
 # The race of our case III solver against the paper-style baseline at N_p = 4096 and 8192
 # (binary128), ns per particle-step beside the floor, the share of RRE in every case; then
@@ -844,7 +874,7 @@ bench: $(BUILT) $(TIME_TABLES) $(WP_COSTS) $(SOLVER_FILES)
 	temp=$$(mktemp $(BENCH_REPORT).XXXXXX.tmp) && \
 	{ cat $(BENCH_RACE); echo; cat $(BENCH_STEADY); echo; echo "# ---- Table 2 ($(TABLES)/table2.txt) ----"; \
 	  cat $(TABLES)/table2.txt; echo; echo "# ---- Cost of reaching a target error ($(WP_COSTS)) ----"; cat $(WP_COSTS); \
-	  } > "$$temp" && mv -f "$$temp" $(BENCH_REPORT)
+	  } > "$$temp" && chmod a+r "$$temp" && mv -f "$$temp" $(BENCH_REPORT)
 	@echo "make bench: results in $(BENCH_RACE) and $(BENCH_STEADY); report in $(BENCH_REPORT)"
 
 # ==== 15. Housekeeping ================================================================================
@@ -852,7 +882,7 @@ bench: $(BUILT) $(TIME_TABLES) $(WP_COSTS) $(SOLVER_FILES)
 # Committed artifacts (data/, the deterministic tables) stay; build outputs go, and so do the
 # temporary files an interrupted program or recipe may have left.
 clean:
-	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(FIGURES) $(MACHINE_DEPENDENT) $(TIMING) paper/main.pdf
+	rm -rf $(BUILD) $(FUZZ_BUILD) $(ASAN_BUILD) $(NOPCH_BUILD) $(FIGURES) $(MACHINE_DEPENDENT) $(TIMING) paper/main.pdf
 	find . -path ./.git -prune -o -type f \( -name '*.tmp.*' -o -name '.sphrre-*.tmp' \) -print -delete
 
 help:
@@ -864,6 +894,7 @@ help:
 	@echo "make figures     $(FIGURES)/*.pdf (make $(FIGURES)/NAME.png for a preview)"
 	@echo "make check       build, ctest, fuzz replay, regenerate into $(REGEN)/ and diff"
 	@echo "make check-sanitize   the tests under ASan + UBSan"
+	@echo "make check-includes   build everything without the precompiled headers (in $(NOPCH_BUILD)/)"
 	@echo "make bench       the benchmark (machine-dependent; $(TIMING)/bench_report.txt)"
 	@echo "make deps        check (and as root install) the Debian packages"
 	@echo "make readme      refresh the quotes of generated results in README.md"
