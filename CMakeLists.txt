@@ -21,14 +21,13 @@ add_compile_options(-Wall -Wextra)
 # Every program in one place: build/bin/solver, build/bin/rre, build/bin/table1, ...
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# Optimization where it pays. The solver, the RRE core and the benchmark keep the build type's
+# Optimization where it pays. The solver's binary128 path and the benchmark keep the build type's
 # -O3. The report tools (tables, ledger, numbers, the studies' summaries, the cross-check driver)
 # parse and print a few thousand numbers per run: at -O1 they compile in about half the time, a
 # large part of a clean `make paper`, and run as fast to within the noise (paper/ and studies/
-# set it for their whole directory, tests included). rre at -O2: its templates for five
-# precisions are its largest translation units, and -O3 buys it nothing measurable.
+# set it for their whole directory, tests included). The RRE core (rre/CMakeLists.txt), the
+# solver's paths in the other precisions (solver/CMakeLists.txt) and the test programs take it too.
 set(SPH_TOOL_OPTIMIZATION $<$<CONFIG:Release>:-O1>)
-set(SPH_RRE_OPTIMIZATION $<$<CONFIG:Release>:-O2>)
 if(SPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

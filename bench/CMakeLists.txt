@@ -6,7 +6,7 @@
 # numbers (against the closed forms of the discrete systems and against our solver) and the
 # work-precision rules.
 
-# The RRE timed in-process (rre::run), for work_precision; the rre library at its own -O2.
+# The RRE timed in-process (rre::run), for work_precision; rre_core at its own -O1 (rre/CMakeLists.txt).
 add_library(rre_timing STATIC rre_timing.cpp)
 target_include_directories(rre_timing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/solver)
 target_link_libraries(rre_timing PUBLIC levels_format PRIVATE rre_core)

@@ -14,7 +14,7 @@ if(SPH_TESTS)
 endif()
 
 # A short run under CTest, so that the sanitizer build exercises this program too. The full run
-# (N_p up to 4096, the committed table) is `make crosscheck` (crosscheck/crosscheck.mk).
+# (N_p up to 4096, the committed table) is `make crosscheck` (the Makefile's section 6).
 if(SPH_TESTS AND TARGET solver AND TARGET rre)
   add_test(NAME crosscheck.quick
            COMMAND crosscheck --solver $<TARGET_FILE:solver> --rre $<TARGET_FILE:rre>

@@ -14,7 +14,8 @@ target_link_libraries(rre_method INTERFACE levels_format)
 add_library(rre_core STATIC options.cpp run.cpp run_float128.cpp run_real50.cpp run_real100.cpp)
 target_link_libraries(rre_core PUBLIC rre_method PRIVATE program_harness)
 # -O1: a run of rre costs milliseconds (binary128 and MPFR arithmetic are library calls either
-# way), while the instantiations for five types are most of its compile time.
+# way), while the instantiations for its three types (float128, 50 and 100 digits) are most of
+# its compile time.
 target_compile_options(rre_core PRIVATE ${SPH_TOOL_OPTIMIZATION})
 
 add_executable(rre main.cpp)

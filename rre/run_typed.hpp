@@ -1,5 +1,5 @@
 // rre::run in one working type: the mode's writer. run_TYPE.cpp instantiates it per type,
-// so that the five precisions compile in parallel.
+// so that the three working types (float128, 50 and 100 digits) compile in parallel.
 #pragma once
 
 #include "write_best.hpp"

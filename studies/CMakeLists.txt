@@ -1,6 +1,6 @@
 # The failure studies: study_summary reads rre's output triangles through the report library
-# (paper/lib) and writes the numbers and figure data the report quotes (studies/studies.mk runs
-# it); studies_tests checks, for each study, that rre's diagnosis flags the failure and says `ok`
+# (paper/lib) and writes the numbers and figure data the report quotes (the Makefile's section 7
+# runs it); studies_tests checks, for each study, that rre's diagnosis flags the failure and says `ok`
 # where the method works.
 
 # Report tools: the top level's -O1 for every target here (CMakeLists.txt, SPH_TOOL_OPTIMIZATION).

@@ -1,4 +1,4 @@
-# paper/scripts: the report's generators, each a thin main over report_support (paper/lib): the
+# paper/scripts: the report's generators, each a program over report_support (paper/lib): the
 # tables (table1 ... table5; Table 2 holds the pipeline's own CPU times), the ledger, the numbers
 # the text quotes, and the data of Fig. 15.
 foreach(program table1 table2 table3 table4 table5 ledger numbers best_orders)

@@ -28,7 +28,7 @@ inline levels::LevelsTable solve(const sph::RunOptions& options) {
 }
 
 // The solver's levels file for a command line (the arguments after the program name), parsed by
-// the program's own parser: the tests run exactly the commands studies.mk runs.
+// the program's own parser: the tests run exactly the commands the Makefile's section 7 runs.
 inline levels::LevelsTable solve(const std::vector<std::string>& arguments) {
     std::vector<const char*> argv{"solver"};
     for (const auto& a : arguments) argv.push_back(a.c_str());

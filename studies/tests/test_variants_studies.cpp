@@ -1,5 +1,5 @@
 // Studies 3-6: jittered particles, wider kernels and k > 1, case III with a fixed time
-// step, Crank-Nicolson on a step. Each test runs the solver command studies.mk runs (on fewer
+// step, Crank-Nicolson on a step. Each test runs the solver command the Makefile runs (on fewer
 // levels) and rre on it, in-process, and checks what rre's diagnosis says against an oracle
 // computed here: the analytical value, a closed form of the discrete solution, the time-discrete
 // limit of Crank-Nicolson, the Fourier series of the step's solution.

@@ -36,4 +36,7 @@ if(SPH_TESTS)
     add_test(NAME make.${make_test} COMMAND bash ${PROJECT_SOURCE_DIR}/tests/make/${make_test}.sh ${PROJECT_SOURCE_DIR})
     set_tests_properties(make.${make_test} PROPERTIES LABELS hostile TIMEOUT 300)
   endforeach()
+  # The docs name only make targets, files and options that exist (tests/make/docs_names.py).
+  add_test(NAME make.docs_names COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/make/docs_names.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(make.docs_names PROPERTIES TIMEOUT 120)
 endif()
