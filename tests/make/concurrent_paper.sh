@@ -12,11 +12,7 @@
 #   concurrent_paper.sh SOURCE_DIR
 set -euo pipefail
 source_dir=$1
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-source "$here/standins.sh"
-work=$(mktemp -d)
-unset MAKEFLAGS MFLAGS MAKELEVEL  # makes of their own, not sub-makes of the one running the tests
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/standins.sh"  # sets work
 
 tree="$work/sp ace/clone"
 copy_tree "$source_dir" "$tree"

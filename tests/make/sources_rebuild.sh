@@ -7,11 +7,7 @@
 #   sources_rebuild.sh SOURCE_DIR
 set -euo pipefail
 source_dir=$1
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-source "$here/standins.sh"
-work=$(mktemp -d)
-unset MAKEFLAGS MFLAGS MAKELEVEL  # makes of their own, not sub-makes of the one running the tests
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/standins.sh"  # sets work
 
 tree=$work/tree build=$work/build
 copy_tree "$source_dir" "$tree"

@@ -6,6 +6,9 @@
 #   copy_tree SOURCE DEST         copies the tracked files of SOURCE (or, without git, every file
 #                                 outside its build trees) to DEST, keeping their relative paths
 #
+# Sourcing it also sets `work`, a temporary folder removed on exit, and makes every make that the
+# test runs a make of its own, not a sub-make of the one that runs the tests.
+#
 # The stand-ins log one line per call to $STANDIN_LOG. STANDIN_PROGRAMS lists what the stand-in
 # cmake "builds" (empty executables in DIR/bin, left alone when they exist); gnuplot takes
 # STANDIN_GNUPLOT_SECONDS (0.2 unless set) for each figure.
@@ -81,3 +84,7 @@ copy_tree() {
         (cd "$source" && find . \( -path './build*' -o -path ./.git \) -prune -o -type f -print0)
     fi | (cd "$source" && xargs -0 cp --parents -t "$dest")
 }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+unset MAKEFLAGS MFLAGS MAKELEVEL
