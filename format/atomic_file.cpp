@@ -1,5 +1,7 @@
 #include "atomic_file.hpp"
 
+#include "errors.hpp"
+
 #include <atomic>
 #include <cerrno>
 #include <climits>
@@ -26,19 +28,48 @@ namespace {
 // default action and raises the signal again.
 constexpr int signal_slots = 8;
 std::atomic<const char*> registered[signal_slots];
-constexpr int cleanup_signals[] = {SIGINT, SIGTERM, SIGHUP};
 
-extern "C" void remove_temporaries_and_reraise(int signal_number) {
+// Every signal whose default action ends the process and that a handler can catch (signal(7)):
+// the terminal and kill(1) ones, the timers, the resource limits (SIGXFSZ under `ulimit -f`,
+// SIGXCPU under `ulimit -t`), a broken pipe, and the faults, after which the default action
+// still dumps core. The real-time signals SIGRTMIN..SIGRTMAX terminate too; they are added at
+// run time (glibc reserves the first few, so SIGRTMIN is not a constant). SIGKILL and SIGSTOP
+// cannot be caught: a SIGKILL leaves the temporary file behind.
+constexpr int fixed_cleanup_signals[] = {SIGHUP,  SIGINT,  SIGQUIT, SIGILL,    SIGTRAP, SIGABRT, SIGBUS,
+                                         SIGFPE,  SIGUSR1, SIGSEGV, SIGUSR2,   SIGPIPE, SIGALRM, SIGTERM,
+                                         SIGSTKFLT, SIGXCPU, SIGXFSZ, SIGVTALRM, SIGPROF, SIGPOLL, SIGPWR, SIGSYS};
+
+template <class Visit>
+void for_each_cleanup_signal(Visit visit) {
+    for (const int signal_number : fixed_cleanup_signals) visit(signal_number);
+    for (int signal_number = SIGRTMIN; signal_number <= SIGRTMAX; ++signal_number) visit(signal_number);
+}
+
+sigset_t cleanup_signal_set() {
+    sigset_t set;
+    sigemptyset(&set);
+    for_each_cleanup_signal([&](int signal_number) { sigaddset(&set, signal_number); });
+    return set;
+}
+
+void remove_registered() noexcept {
     for (auto& slot : registered) {
         const char* path = slot.load();
         if (path) ::unlink(path);
     }
+}
+
+extern "C" void remove_temporaries_and_reraise(int signal_number) {
+    const int saved_errno = errno;
+    remove_registered();
     struct sigaction default_action {};
     default_action.sa_handler = SIG_DFL;
     sigemptyset(&default_action.sa_mask);
     ::sigaction(signal_number, &default_action, nullptr);
-    // Blocked while the handler runs: delivered, with the default action, when it returns.
+    // Blocked while the handler runs: delivered, with the default action, when it returns (a
+    // fault's instruction then runs again and faults under the default action).
     ::raise(signal_number);
+    errno = saved_errno;
 }
 
 // Installs the handler once, for the signals whose action is still the default: an ignored
@@ -47,26 +78,26 @@ void install_handler_once() {
     static bool installed = false;
     if (installed) return;
     installed = true;
-    for (const int signal_number : cleanup_signals) {
+    const sigset_t all = cleanup_signal_set();
+    for_each_cleanup_signal([&](int signal_number) {
         struct sigaction current {};
-        if (::sigaction(signal_number, nullptr, &current) != 0) continue;
-        if ((current.sa_flags & SA_SIGINFO) || current.sa_handler != SIG_DFL) continue;
+        if (::sigaction(signal_number, nullptr, &current) != 0) return;
+        if ((current.sa_flags & SA_SIGINFO) || current.sa_handler != SIG_DFL) return;
         struct sigaction action {};
         action.sa_handler = remove_temporaries_and_reraise;
-        sigemptyset(&action.sa_mask);
-        for (const int other : cleanup_signals) sigaddset(&action.sa_mask, other);
+        action.sa_mask = all;
+        // SA_NODEFER is not set: the signal itself stays blocked until the handler returns.
         ::sigaction(signal_number, &action, nullptr);
-    }
+    });
 }
 
 // Blocks the cleanup signals for its lifetime, so that creating (or renaming) a temporary file
-// and registering (or unregistering) it happen as one step for the handler.
+// and registering (or unregistering) it happen as one step for the handler. (The faults are in
+// the set too, but only a few system calls run under the block, and they do not fault.)
 class SignalsBlocked {
 public:
     SignalsBlocked() {
-        sigset_t set;
-        sigemptyset(&set);
-        for (const int signal_number : cleanup_signals) sigaddset(&set, signal_number);
+        const sigset_t set = cleanup_signal_set();
         ::sigprocmask(SIG_BLOCK, &set, &previous_);
     }
     ~SignalsBlocked() { ::sigprocmask(SIG_SETMASK, &previous_, nullptr); }
@@ -213,6 +244,25 @@ void write_all(int fd, std::string_view text, int& error) {
 AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
     const Target target = resolve(path);
     final_ = target.path;
+    {
+        struct stat status {};
+        bool known = false;
+        if (target.kind == Kind::standard_output || target.kind == Kind::descriptor) {
+            known = ::fstat(target.kind == Kind::descriptor ? target.fd : STDOUT_FILENO, &status) == 0;
+        } else if (target.kind == Kind::create) {
+            known = ::stat(directory_of(final_).c_str(), &status) == 0;
+            const std::size_t slash = final_.find_last_of('/');
+            new_name_ = slash == std::string::npos ? final_ : final_.substr(slash + 1);
+        } else {
+            known = ::stat(final_.c_str(), &status) == 0;
+        }
+        if (known) {
+            has_identity_ = true;
+            character_device_ = new_name_.empty() && S_ISCHR(status.st_mode);
+            device_ = status.st_dev;
+            inode_ = status.st_ino;
+        }
+    }
     switch (target.kind) {
         case Kind::standard_output:
             to_stdout_ = true;
@@ -292,6 +342,20 @@ void AtomicOutput::write(std::string_view text) {
     if (error != 0) fail("write failed", error);
 }
 
+bool AtomicOutput::same_target(const AtomicOutput& other) const {
+    if (!has_identity_ || !other.has_identity_ || character_device_ || other.character_device_) return false;
+    return device_ == other.device_ && inode_ == other.inode_ && new_name_ == other.new_name_;
+}
+
+void AtomicOutput::finish() {
+    if (committed_ || finished_ || to_stdout_ || temporary_.empty()) return;
+    if (::fsync(fd_) != 0) fail("cannot flush the temporary file to disk", errno);
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) fail("cannot finish the temporary file", errno);
+    finished_ = true;
+}
+
 void AtomicOutput::commit() {
     if (committed_) return;
     if (to_stdout_) {
@@ -310,10 +374,7 @@ void AtomicOutput::commit() {
         committed_ = true;
         return;
     }
-    if (::fsync(fd_) != 0) fail("cannot flush the temporary file to disk", errno);
-    const int fd = fd_;
-    fd_ = -1;
-    if (::close(fd) != 0) fail("cannot finish the temporary file", errno);
+    finish();
     {
         const SignalsBlocked blocked;
         if (std::rename(temporary_.c_str(), final_.c_str()) != 0) {
@@ -335,6 +396,29 @@ void AtomicOutput::commit() {
         (void)::fsync(directory);
         ::close(directory);
     }
+}
+
+void remove_temporary_files() noexcept { remove_registered(); }
+
+std::vector<std::unique_ptr<AtomicOutput>> open_outputs(const std::vector<std::string>& paths,
+                                                         const std::vector<std::string>& options) {
+    std::vector<std::unique_ptr<AtomicOutput>> outputs;
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+        auto output = std::make_unique<AtomicOutput>(paths[i]);
+        const std::string name = i < options.size() ? options[i] + " " + paths[i] : paths[i];
+        for (std::size_t k = 0; k < outputs.size(); ++k)
+            if (output->same_target(*outputs[k]))
+                throw UsageError(name + ": the same file as " +
+                                 (k < options.size() ? options[k] + " " + paths[k] : paths[k]) +
+                                 " (give each output a file of its own)");
+        outputs.push_back(std::move(output));
+    }
+    return outputs;
+}
+
+void commit_together(std::vector<std::unique_ptr<AtomicOutput>>& outputs) {
+    for (auto& output : outputs) output->finish();
+    for (auto& output : outputs) output->commit();
 }
 
 void write_file_atomically(const std::string& path, const std::string& text) {

@@ -10,7 +10,9 @@ int main(int argc, char** argv) {
     return cli::run_program("rre", argc, argv, [](const std::vector<std::string>& arguments) {
         const rre::Options options = rre::parse_command_line(arguments);
         if (options.help) return levels::exit_ok;  // the help or the version was printed
+        cli::set_memory_subject(options.input.empty() || options.input == "-" ? "<stdin>" : options.input);
         const levels::LevelsTable table = rre::read_input(options);
+        cli::set_memory_subject(table.source);
         levels::write_file_atomically(options.output, rre::run(options, table));
         return levels::exit_ok;
     });

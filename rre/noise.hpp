@@ -15,6 +15,7 @@
 // leaves behind, follows it and is never counted.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -49,44 +50,95 @@ Real double_drop() {
 
 namespace detail {
 
-// The coefficients of every V[g][m] on the inputs V[0..G-1][0], from the step ratios:
-// w[g][m] = w[g][m-1] + (w[g][m-1] - w[g-1][m-1]) / (r[g][m] - 1), w[g][0] = e_g. Empty where the
-// cell has no value.
+// The coefficients of one V[g][m] on the inputs V[0..G-1][0]: values[i] is the weight of input
+// `first + i`. V[g][m] depends on the inputs g - m .. g only, so that is all a cell holds. Empty
+// where the cell has no value.
 template <class Real>
-using Coefficients = std::vector<std::vector<std::vector<Real>>>;
+struct Weights {
+    int first = 0;
+    std::vector<Real> values;
+    bool empty() const { return values.empty(); }
+    // The weight of input j (0 outside the support).
+    Real at(int j) const {
+        return j >= first && j < first + static_cast<int>(values.size()) ? values[j - first] : Real(0);
+    }
+};
+
+// The coefficients of every V[g][m], from the step ratios:
+// w[g][m] = w[g][m-1] + (w[g][m-1] - w[g-1][m-1]) / (r[g][m] - 1), w[g][0] = e_g.
+// Computed one column at a time, since every use takes a column: column(m) holds w[g][m] for every
+// g, and only it and the column before are kept, each cell over its support. That is O(G m)
+// numbers at a time; every cell's full vector would be G^3 / 2 (4 GB at 800 levels in binary128).
+// Columns are cheapest in increasing order; asking for an earlier column recomputes from column 0.
+template <class Real>
+class Coefficients {
+public:
+    explicit Coefficients(const Triangle<Real>& t) : t_(&t) {}
+
+    // w[g][m] for g = 0 .. G-1 (empty where the cell does not exist or has no value).
+    const std::vector<Weights<Real>>& column(int m) const {
+        if (m < m_) {
+            m_ = -1;
+            current_.clear();
+        }
+        while (m_ < m) advance();
+        return current_;
+    }
+
+private:
+    void advance() const {
+        const std::vector<std::vector<Cell<Real>>>& cells = t_->cells;
+        const int G = static_cast<int>(cells.size());
+        const int m = ++m_;
+        previous_.swap(current_);
+        current_.assign(G, Weights<Real>{});
+        for (int g = 0; g < G; ++g) {
+            if (m >= static_cast<int>(cells[g].size())) continue;
+            const Cell<Real>& cell = cells[g][m];
+            if (!cell.value) continue;
+            if (m == 0) {
+                current_[g].first = g;
+                current_[g].values.assign(1, Real(1));
+                continue;
+            }
+            const Weights<Real>& fine = previous_[g];
+            const Weights<Real>& coarse = previous_[g - 1];
+            if (fine.empty() || coarse.empty() || !cell.step_ratio) continue;
+            const Real r1 = *cell.step_ratio - 1;
+            const int first = std::min(fine.first, coarse.first);
+            const int last = std::max(fine.first + static_cast<int>(fine.values.size()),
+                                      coarse.first + static_cast<int>(coarse.values.size()));
+            Weights<Real>& out = current_[g];
+            out.first = first;
+            out.values.resize(static_cast<std::size_t>(last - first));
+            for (int j = first; j < last; ++j) {
+                const Real f = fine.at(j);
+                out.values[j - first] = f + (f - coarse.at(j)) / r1;
+            }
+        }
+    }
+
+    const Triangle<Real>* t_;
+    mutable int m_ = -1;
+    mutable std::vector<Weights<Real>> current_, previous_;
+};
 
 template <class Real>
 Coefficients<Real> coefficients(const Triangle<Real>& t) {
-    const int G = static_cast<int>(t.cells.size());
-    Coefficients<Real> w(G);
-    for (int g = 0; g < G; ++g) {
-        w[g].resize(t.cells[g].size());
-        for (int m = 0; m < static_cast<int>(t.cells[g].size()); ++m) {
-            const Cell<Real>& cell = t.cells[g][m];
-            if (!cell.value) continue;
-            if (m == 0) {
-                w[g][0].assign(G, Real(0));
-                w[g][0][g] = 1;
-                continue;
-            }
-            const auto& fine = w[g][m - 1];
-            const auto& coarse = w[g - 1][m - 1];
-            if (fine.empty() || coarse.empty() || !cell.step_ratio) continue;
-            const Real r1 = *cell.step_ratio - 1;
-            w[g][m].resize(G);
-            for (int j = 0; j < G; ++j) w[g][m][j] = fine[j] + (fine[j] - coarse[j]) / r1;
-        }
-    }
-    return w;
+    return Coefficients<Real>(t);
 }
 
-// ||a - b|| (b may be empty: ||a||).
+// ||a - b|| (b may be empty: ||a||), over the inputs in increasing order: the terms outside both
+// supports are zeros and change no sum.
 template <class Real>
-Real euclidean_distance(const std::vector<Real>& a, const std::vector<Real>& b) {
+Real euclidean_distance(const Weights<Real>& a, const Weights<Real>& b) {
     using std::sqrt;
+    const int a_last = a.first + static_cast<int>(a.values.size());
+    const int first = b.empty() ? a.first : std::min(a.first, b.first);
+    const int last = b.empty() ? a_last : std::max(a_last, b.first + static_cast<int>(b.values.size()));
     Real sum = 0;
-    for (std::size_t j = 0; j < a.size(); ++j) {
-        const Real x = b.empty() ? a[j] : Real(a[j] - b[j]);
+    for (int j = first; j < last; ++j) {
+        const Real x = b.empty() ? a.at(j) : Real(a.at(j) - b.at(j));
         sum += x * x;
     }
     return Real(sqrt(sum));
@@ -95,14 +147,17 @@ Real euclidean_distance(const std::vector<Real>& a, const std::vector<Real>& b) 
 // value_spread and difference_spread of every cell with a value.
 template <class Real>
 void set_spreads(Triangle<Real>& t, const Coefficients<Real>& w) {
-    for (std::size_t g = 0; g < t.cells.size(); ++g)
-        for (std::size_t m = 0; m < t.cells[g].size(); ++m) {
+    std::size_t columns = 0;
+    for (const auto& level : t.cells) columns = std::max(columns, level.size());
+    for (std::size_t m = 0; m < columns; ++m) {
+        const std::vector<Weights<Real>>& wm = w.column(static_cast<int>(m));
+        for (std::size_t g = 0; g < t.cells.size(); ++g) {
+            if (m >= t.cells[g].size() || wm[g].empty()) continue;
             Cell<Real>& cell = t.cells[g][m];
-            if (w[g][m].empty()) continue;
-            cell.value_spread = euclidean_distance(w[g][m], std::vector<Real>{});
-            if (g > 0 && m < w[g - 1].size() && !w[g - 1][m].empty())
-                cell.difference_spread = euclidean_distance(w[g][m], w[g - 1][m]);
+            cell.value_spread = euclidean_distance(wm[g], Weights<Real>{});
+            if (g > 0 && !wm[g - 1].empty()) cell.difference_spread = euclidean_distance(wm[g], wm[g - 1]);
         }
+    }
 }
 
 }  // namespace detail
@@ -192,11 +247,12 @@ std::vector<Real> estimate_noise_level(const Triangle<Real>& known, const detail
             if (!dismissed) noisy[g - 1] = noisy[g] = true;
         }
         std::vector<int> run;
+        const auto& wm = w.column(m);
         for (int g = 0; g < G; ++g)
-            if (noisy[g] && !w[g][m].empty()) run.push_back(g);
+            if (noisy[g] && !wm[g].empty()) run.push_back(g);
         for (std::size_t a = 0; a < run.size(); ++a)
             for (std::size_t b = a + 1; b < run.size(); ++b) {
-                const Real spread = detail::euclidean_distance(w[run[b]][m], w[run[a]][m]);
+                const Real spread = detail::euclidean_distance(wm[run[b]], wm[run[a]]);
                 if (!(spread > 0)) continue;
                 const int k = run[b];
                 const Real sample = abs(*known.cells[k][m].value - *known.cells[run[a]][m].value) / spread;

@@ -12,6 +12,7 @@
 
 #include "errors.hpp"
 #include "levels_file.hpp"
+#include "memory_limit.hpp"
 #include "richardson.hpp"
 #include "rre_app.hpp"
 
@@ -129,6 +130,40 @@ struct Prepared {
     }
 };
 
+// The memory rre takes for `levels` levels, estimated before anything is allocated: the cells of
+// the triangle of each --var (one Cell per (g, m): its objects, and for the MPFR types their
+// limbs, which live on the heap), the known-order triangle of every column the noise estimate
+// probes when the orders are apparent or --max-m is given (noise.hpp), two columns of coefficients
+// (noise.hpp: O(levels^2 / 2) numbers at the widest), and, in the default mode, the rows of the
+// output, held as text until they are written (taken as 1 kB a row; 650 bytes measured at 800
+// levels).
+template <class Real>
+double memory_needed(const Options& options, int levels_count, const Settings<Real>& settings) {
+    constexpr bool wide = levels::round_trip_digits<Real>() > levels::round_trip_digits<boost::multiprecision::float128>();
+    const double limbs = std::ceil(std::numeric_limits<Real>::digits / 64.0);
+    // An MPFR number's limbs: one more for MPFR's header, and malloc's 16 bytes of overhead.
+    const double heap_per_value = wide ? (limbs + 1) * 8 + 16 : 0;
+    const double value_bytes = sizeof(Real) + heap_per_value;
+    const double cell_bytes = sizeof(Cell<Real>) + 11 * heap_per_value;  // 8 optionals and 3 numbers
+    auto cells = [&](Orders orders, int max_m) {
+        double count = 0;
+        for (int g = 0; g < levels_count; ++g) {
+            int width = orders == Orders::known ? g : g / 2;
+            if (max_m >= 0) width = std::min(width, max_m);
+            count += width + 1;
+        }
+        return count;
+    };
+    const double main_cells = cells(settings.orders, settings.max_m);
+    const bool probe = !(settings.orders == Orders::known && settings.max_m < 0);
+    const double levels_d = levels_count;
+    double bytes = static_cast<double>(options.vars.size()) * main_cells * cell_bytes;
+    if (probe) bytes += cells(Orders::known, -1) * cell_bytes;
+    bytes += levels_d * levels_d / 2 * value_bytes + levels_d * levels_d / 8;  // coefficients, steady flags
+    if (options.mode == Mode::table) bytes += static_cast<double>(options.vars.size()) * main_cells * 1024;
+    return bytes;
+}
+
 template <class Real>
 Prepared<Real> prepare(const Options& options, const levels::LevelsTable& table) {
     Prepared<Real> prepared;
@@ -185,6 +220,13 @@ Prepared<Real> prepare(const Options& options, const levels::LevelsTable& table)
                                  std::string("one extrapolation with ") + mode_name + " orders needs " +
                                      std::to_string(levels_needed(1, options.orders)) + " levels, the file has " +
                                      std::to_string(levels_count) + " (add levels, or pass --max-m 0 to tabulate only)");
+    }
+    if (options.mode == Mode::table || options.mode == Mode::best) {
+        const double needed = memory_needed<Real>(options, levels_count, settings);
+        if (const auto shortfall = levels::memory_shortfall(needed))
+            throw levels::InputError(table.source, 0,
+                                     std::to_string(levels_count) + " levels: the extrapolation " + *shortfall +
+                                         " (use fewer levels: the noise estimate takes the whole triangle)");
     }
     return prepared;
 }

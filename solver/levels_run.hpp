@@ -92,6 +92,13 @@ std::string canonical_command(const RunOptions& options);
 // "solver --case I --kernel cubic --levels 3:16 --precision float128; type float128; digits 36; sph_rre 2.0.0".
 std::string provenance_line(const RunOptions& options);
 
+// The memory a run takes at its largest level, in bytes, estimated from its options (the band of
+// the SPH matrix, which grows with N_p and the kernel's support R K, and the working type); and
+// the check run() makes before any work: levels::UsageError when that exceeds the memory the
+// machine and the process's limits allow (format/memory_limit.hpp).
+double memory_needed(const RunOptions& options);
+void check_memory(const RunOptions& options);
+
 struct RunOutput {
     std::string levels;  // the levels file (or the field) in the requested form
     std::string timing;  // the timing file, when options.timing_output is set; else empty

@@ -4,11 +4,15 @@
 set(hostile_script ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input.sh)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${hostile_script})
 if(SPH_TESTS)
+  # A program of the harness that runs out of memory on purpose (the "memory" cases).
+  add_executable(memory_exhaustion_probe memory_exhaustion_probe.cpp)
+  target_link_libraries(memory_exhaustion_probe PRIVATE program_harness)
   # rre and solver are tested as programs; "atomic" is format's atomic_write_probe under signals.
   set(hostile_target_rre rre)
   set(hostile_target_solver solver)
   set(hostile_target_atomic atomic_write_probe)
-  foreach(program rre solver atomic)
+  set(hostile_target_memory memory_exhaustion_probe)
+  foreach(program rre solver atomic memory)
     set(target ${hostile_target_${program}})
     if(TARGET ${target})
       execute_process(COMMAND bash ${hostile_script} --list ${program}

@@ -2,7 +2,9 @@
 # Hostile-input contract, one case per call:
 #   hostile_input.sh rre|solver PROGRAM CASE    run one case against PROGRAM
 #   hostile_input.sh atomic PROBE CASE          a signal case against format's atomic_write_probe
-#   hostile_input.sh --list rre|solver|atomic   print the case names (CMake registers one test each)
+#   hostile_input.sh memory PROBE CASE          an out-of-memory case against memory_exhaustion_probe
+#   hostile_input.sh --list rre|solver|atomic|memory
+#                                               print the case names (CMake registers one test each)
 #                                               and levels::narrowest_exact_precision (not registered)
 # Every failing case checks, for a bad command line, bad data or a bad output target:
 #   - the exit code: 2 for a usage error, 1 for bad data;
@@ -26,24 +28,32 @@ out_chardev out_chardev_full out_chardev_kept_on_failure out_hardlink out_readon
 out_long_name out_umask out_mode_kept out_dev_stdout
 nul_in_token newline_in_file_name long_bad_token line_too_long utf8_bom unreadable_file
 directory_on_stdin zero_input too_many_columns column_named_twice
-endless_rows_duplicate_level digits_36_not_binary128 digits_beyond_100_noted"
+endless_rows_duplicate_level digits_36_not_binary128 digits_beyond_100_noted
+help_to_full_device version_to_full_device version_to_closed_stdout
+levels_400_under_memory_cap mpfr_levels_under_memory_cap too_many_levels_for_memory"
 atomic_cases="sigint_removes_temporary sigterm_removes_temporary sighup_removes_temporary
-sighup_ignored_keeps_writing"
+sighup_ignored_keeps_writing sigquit_removes_temporary sigusr1_removes_temporary sigusr2_removes_temporary
+sigalrm_removes_temporary sigxfsz_removes_temporary sigpipe_removes_temporary sigrtmin_removes_temporary"
+memory_cases="gmp_failure_one_line bad_alloc_one_line"
 solver_cases="unknown_option missing_case levels_reversed levels_out_of_range_low levels_out_of_range_high
 levels_not_a_number levels_no_colon levels_empty field_with_range unknown_case unknown_kernel
-unknown_precision unwritable_output out_symlink out_readonly out_chardev_full"
+unknown_precision unwritable_output out_symlink out_readonly out_chardev_full
+help_to_full_device version_to_full_device memory_estimate_refused field_file_size_limit
+timing_unwritable_writes_nothing timing_same_file_as_output timing_same_file_other_spelling
+timing_same_file_through_link"
 
 if [ "${1:-}" = "--list" ]; then
     case "${2:-}" in
         rre) echo $rre_cases ;;
         solver) echo $solver_cases ;;
         atomic) echo $atomic_cases ;;
-        *) echo "usage: $0 --list rre|solver|atomic" >&2; exit 2 ;;
+        memory) echo $memory_cases ;;
+        *) echo "usage: $0 --list rre|solver|atomic|memory" >&2; exit 2 ;;
     esac
     exit 0
 fi
 if [ $# -ne 3 ]; then
-    echo "usage: $0 rre|solver|atomic PROGRAM CASE  (or --list rre|solver|atomic)" >&2
+    echo "usage: $0 rre|solver|atomic|memory PROGRAM CASE  (or --list rre|solver|atomic|memory)" >&2
     exit 2
 fi
 prog=$1
@@ -127,6 +137,19 @@ succeed() {
     return 0
 }
 
+# succeed_capped ARGS...: succeed, under the runner set by capped.
+succeed_capped() {
+    local status=0
+    "${runner[@]}" "$bin" "$@" > stdout.txt 2> stderr.txt < /dev/null || status=$?
+    echo "command: ${runner[*]} $prog $*"
+    echo "exit:    $status"
+    [ "$status" = 0 ] || fail "exit status $status, expected 0 ($(head -c 300 stderr.txt))"
+    [ -s stderr.txt ] && fail "stderr is not empty: $(head -c 300 stderr.txt)"
+    runner=()
+    no_temporaries
+    return 0
+}
+
 # is_output FILE: FILE holds a levels file written by PROGRAM (provenance, then the header line).
 is_output() {
     head -1 "$1" | grep -q "^# $prog " || fail "$1 does not start with the provenance '# $prog ...'"
@@ -140,6 +163,41 @@ need_root() {
 kind() { stat -c '%F %t,%T' "$1"; }
 
 good() { levels "$1" "$provenance" "$columns" "$row8" "$row16" "$row32" "$row64"; }
+
+# to_full_device ARGS...: PROGRAM ARGS with standard output on a full device (made here, never
+# the system's): the text cannot be written, so the run must fail with one line (coreutils'
+# rule), whatever it printed.
+to_full_device() {
+    need_root; mknod full c 1 7  # Linux's full device: every write fails with ENOSPC
+    local status=0
+    "$bin" "$@" > full 2> stderr.txt || status=$?
+    echo "command: $prog $* > full"
+    echo "exit:    $status"
+    echo "stderr:  $(head -c 2000 stderr.txt)"
+    [ "$status" = 1 ] || fail "exit status $status, expected 1"
+    [ "$(wc -l < stderr.txt)" = 1 ] || fail "stderr has $(wc -l < stderr.txt) lines, expected one"
+    grep -q "^$prog: error: standard output: write error: No space left on device" stderr.txt \
+        || fail "stderr does not say that standard output could not be written"
+    [ "$(kind full)" = "character special file 1,7" ] || fail "full is now: $(kind full)"
+}
+
+# capped KB: run the next expect or succeed under `ulimit -v KB` (a subshell, so the limit ends
+# with the run).
+capped() { runner=(bash -c "ulimit -v $1 && exec \"\$0\" \"\$@\""); }
+
+# level_rows N DIGITS: a levels file body of N levels, h = 2^-g, v = 1 + h^2 + h^4/3 with DIGITS
+# significant digits (python's decimal module, 100-digit context).
+level_rows() {
+    python3 -c 'import sys
+from decimal import Decimal, getcontext
+getcontext().prec = 100
+n, d = int(sys.argv[1]), int(sys.argv[2])
+h = Decimal(1)
+print("# columns: h v")
+for g in range(n):
+    print(f"{h:.{d-1}e} {1 + h*h + h**4/3:.{d-1}e}")
+    h = h / 2' "$1" "$2"
+}
 
 # --- rre ---------------------------------------------------------------------------------------
 run_rre() {
@@ -330,6 +388,29 @@ run_rre() {
                   levels $f "$provenance" "# columns: h v" "5.0e-01 2.$(printf '3%.0s' $(seq 119))" "2.5e-01 1.5" "1.25e-01 1.25"
                   succeed $f --var v -o out120.txt
                   grep -q "^# .*the widest type (100 digits) rounds column 'v', line 3" out120.txt || fail "no comment says which value is rounded" ;;
+        # --- standard output checked at the end (coreutils' close_stdout) ---
+        help_to_full_device) to_full_device --help ;;
+        version_to_full_device) to_full_device --version ;;
+        version_to_closed_stdout) # nothing can be written to a closed descriptor: an error, not exit 0
+                  local status=0
+                  "$bin" --version >&- 2> stderr.txt || status=$?
+                  [ "$status" = 1 ] || fail "exit status $status, expected 1"
+                  grep -q '^rre: error: standard output: write error: Bad file descriptor' stderr.txt \
+                      || fail "stderr: $(cat stderr.txt)" ;;
+        # --- memory: O(levels^2) cells (the triangle), refused before allocating when it cannot fit ---
+        levels_400_under_memory_cap) # the coefficients of every cell on every input took 535 MB here
+                  level_rows 400 25 > $f
+                  capped 300000; succeed_capped $f --var v -o out400.txt
+                  # Known orders: level g (0-based) has m = 0 .. g, so 400 * 401 / 2 rows.
+                  [ "$(grep -vc '^#' out400.txt)" = $((1 + 400 * 401 / 2)) ] || fail "out400.txt has $(grep -vc '^#' out400.txt) lines, expected the header and 80200 rows" ;;
+        mpfr_levels_under_memory_cap) # 45 digits: the 50-digit MPFR type, whose limbs are on the heap
+                  level_rows 200 45 > $f
+                  capped 300000; succeed_capped $f --var v -o out200.txt
+                  grep -q '; type 50; ' out200.txt || fail "the provenance does not name the 50-digit type"
+                  [ "$(grep -vc '^#' out200.txt)" = $((1 + 200 * 201 / 2)) ] || fail "out200.txt has $(grep -vc '^#' out200.txt) lines, expected the header and 20100 rows" ;;
+        too_many_levels_for_memory) # 3000 levels: 4.5 million cells, several GB, under a 1 GB cap
+                  level_rows 3000 20 > $f
+                  capped 1000000; expect 1 'data/x\.levels: 3000 levels: the extrapolation needs about .* of memory, more than the address-space limit \(ulimit -v\) allows' -- $f --var v ;;
         *) echo "unknown rre case '$name'"; exit 2 ;;
     esac
 }
@@ -361,8 +442,48 @@ run_solver() {
         out_chardev_full) need_root; mknod full c 1 7
                   expect 1 'full: write failed: No space left on device' -- --case I --kernel cubic --levels 3:4 -o full
                   [ "$(kind full)" = "character special file 1,7" ] || fail "full is now: $(kind full)" ;;
+        help_to_full_device) to_full_device --help ;;
+        version_to_full_device) to_full_device --version ;;
+        memory_estimate_refused) # level 16 at K = 128 in 100 digits takes some 6 GB (1.6 GB at level 14,
+                  # doubling per level): refused before any work, not an abort inside GMP
+                  capped 2000000
+                  expect 2 '--levels 16:16 .*needs about .* of memory, more than the address-space limit \(ulimit -v\) allows' -- \
+                      --case I --kernel cubic --levels 16:16 --smoothing-ratio 128 --precision 100 ;;
+        field_file_size_limit) # SIGXFSZ under ulimit -f 100 (100 kB) while the 500 kB field is written:
+                  # the signal kills the run (its default action), the temporary file goes with it
+                  local status=0
+                  (ulimit -f 100 && exec "$bin" --case I --kernel cubic --levels 12:12 --field -o out.txt) 2> stderr.txt || status=$?
+                  echo "exit:    $status"
+                  [ "$status" = $((128 + $(kill -l XFSZ))) ] || fail "exit $status, expected death by SIGXFSZ"
+                  [ -e out.txt ] && fail "out.txt was written"
+                  no_temporaries ;;
+        timing_unwritable_writes_nothing) # the bad --timing path is found before the solve, and -o stays unwritten
+                  expect 1 'nodir/t\.txt' -- --case I --kernel cubic --levels 3:5 -o out.txt --timing nodir/t.txt ;;
+        timing_same_file_as_output)
+                  expect 2 '--timing out\.txt: the same file as -o out\.txt' -- --case I --kernel cubic --levels 3:5 -o out.txt --timing out.txt ;;
+        timing_same_file_other_spelling) mkdir sub
+                  expect 2 '--timing sub/\.\./out\.txt: the same file as -o \./out\.txt' -- \
+                      --case I --kernel cubic --levels 3:5 -o ./out.txt --timing sub/../out.txt ;;
+        timing_same_file_through_link) echo old > real.txt; ln -s real.txt link.txt
+                  expect 2 '--timing link\.txt: the same file as -o real\.txt' -- --case I --kernel cubic --levels 3:5 -o real.txt --timing link.txt
+                  [ "$(cat real.txt)" = old ] || fail "real.txt changed" ;;
         *) echo "unknown solver case '$name'"; exit 2 ;;
     esac
+}
+
+# --- memory exhaustion in the harness (tests/cli/memory_exhaustion_probe.cpp) -----------------------
+# The probe opens a temporary output and then asks for gigabytes, under a 500 MB cap: through MPFR
+# (GMP's allocation hook) or operator new (std::bad_alloc).
+run_memory() {
+    local how
+    case $name in
+        gmp_failure_one_line) how=gmp ;;
+        bad_alloc_one_line) how=new ;;
+        *) echo "unknown memory case '$name'"; exit 2 ;;
+    esac
+    prog=memory_exhaustion_probe
+    capped 500000
+    expect 1 'data/input\.levels: out of memory' -- $how data/input.levels
 }
 
 # --- atomic output under signals (format/tests/atomic_write_probe.cpp) ---------------------------
@@ -375,6 +496,13 @@ run_atomic() {
         sigint_removes_temporary) sig=INT ;;
         sigterm_removes_temporary) sig=TERM ;;
         sighup_removes_temporary | sighup_ignored_keeps_writing) sig=HUP ;;
+        sigquit_removes_temporary) sig=QUIT ;;
+        sigusr1_removes_temporary) sig=USR1 ;;
+        sigusr2_removes_temporary) sig=USR2 ;;
+        sigalrm_removes_temporary) sig=ALRM ;;
+        sigxfsz_removes_temporary) sig=XFSZ ;;
+        sigpipe_removes_temporary) sig=PIPE ;;
+        sigrtmin_removes_temporary) sig=RTMIN ;;
         *) echo "unknown atomic case '$name'"; exit 2 ;;
     esac
     echo old > target.txt
@@ -418,7 +546,8 @@ case $prog in
     rre) run_rre ;;
     solver) run_solver ;;
     atomic) run_atomic ;;
-    *) echo "unknown program '$prog' (rre, solver or atomic)"; exit 2 ;;
+    memory) run_memory ;;
+    *) echo "unknown program '$prog' (rre, solver, atomic or memory)"; exit 2 ;;
 esac
 if [ $failures -gt 0 ]; then exit 1; fi
 echo "PASS [$prog $name]"
