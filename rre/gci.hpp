@@ -17,7 +17,7 @@ template <class Real>
 struct GciReport {
     Real h1 = 0, h2 = 0, h3 = 0, phi1 = 0, phi2 = 0, phi3 = 0, r21 = 0, r32 = 0;
     Real eps21 = 0, eps32 = 0;  // phi2 - phi1, phi3 - phi2
-    // monotone (0 < R < 1), oscillatory (R < 0), divergent (R >= 1), zero-difference
+    // monotone (0 < R < R_0), oscillatory (R < 0), divergent (R >= R_0; R_0 = ln r21 / ln r32, 1 with equal ratios), zero-difference
     std::string convergence;
     std::optional<Real> ratio_R;  // R = eps21 / eps32
     std::optional<Real> p;        // apparent order
@@ -78,9 +78,14 @@ GciReport<Real> celik_gci(const Real& h1, const Real& h2, const Real& h3, const 
     const bool same = (r.eps21 > 0) == (r.eps32 > 0);
     const Real s = same ? Real(1) : Real(-1);
     const Real log_ratio = log(abs(r.eps32)) - log(abs(r.eps21));  // ln|eps32/eps21|, overflow-free
+    // Converging differences of a term h^p, p > 0, have eps32/eps21 = r21^p (r32^p - 1)/(r21^p - 1),
+    // which falls to ln r32 / ln r21 as p -> 0: each difference weighed by the step it spans
+    // (eps/(r^p - 1), not eps itself). They are divergent when |eps32/eps21| does not exceed that
+    // limit; with equal ratios the limit is 1 and the test is Celik's |eps21| < |eps32|.
+    const Real log_threshold = r.r21 == r.r32 ? Real(0) : Real(log(Real(log(r.r32) / log(r.r21))));
     if (!same)
         r.convergence = "oscillatory";
-    else if (log_ratio > 0)
+    else if (log_ratio > log_threshold)
         r.convergence = "monotone";
     else {
         // Celik's |.| would turn a growing error into a positive order: refuse instead.

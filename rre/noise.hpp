@@ -155,7 +155,8 @@ std::vector<Real> estimate_noise_level(const Triangle<Real>& known, const detail
     // Non-zero D[g-1][m], D[g][m] of one sign, the second not smaller.
     auto grows = [&](int g, int m) {
         const std::optional<Real> d1 = difference(g - 1, m), d2 = difference(g, m);
-        return d1 && d2 && *d1 != 0 && *d2 != 0 && detail::same_sign(*d1, *d2) && abs(*d2) >= abs(*d1);
+        return d1 && d2 && *d1 != 0 && *d2 != 0 && detail::same_sign(*d1, *d2) &&
+               detail::differences_grow(known, m, g, *d1, *d2);
     };
     // Steady growth: a growing cell whose growth goes on at a neighbouring level of its column,
     // or (at the corner of the triangle, where the column has no neighbour) whose cell in the
@@ -173,7 +174,7 @@ std::vector<Real> estimate_noise_level(const Triangle<Real>& known, const detail
             const Real d1 = *dd1, d2 = *dd2;
             if (d2 == 0) continue;  // nothing to measure; a zero D1 under a non-zero D2 is growth
             const bool sign_change = d1 != 0 && !detail::same_sign(d1, d2);
-            const bool growth = d1 == 0 || (detail::same_sign(d1, d2) && abs(d2) >= abs(d1));
+            const bool growth = d1 == 0 || (detail::same_sign(d1, d2) && detail::differences_grow(known, m, g, d1, d2));
             if (!sign_change && !(growth && !steady[g][m])) continue;
             const Real p = settings.order(m);
             const auto& c2 = known.cells[g][m];

@@ -35,13 +35,26 @@ bool effective_order_departs(const Triangle<Real>& t, const Settings<Real>& sett
     return abs(*cell.p_E - p_m) > settings.order_tolerance + noise_slack;
 }
 
+// The order cell (g, m) is judged against: p_m = p0 + m dp with known orders; with apparent
+// orders the order the data showed one level coarser, p_U[g-1][m] (NA for the first p_U of a
+// column: an order seen once is judged by its successor).
+template <class Real>
+std::optional<Real> reference_order(const Triangle<Real>& t, const Settings<Real>& settings, int g, int m) {
+    if (t.orders == Orders::known) return settings.order(m);
+    if (!cell_exists(t, g - 1, m)) return std::nullopt;
+    return t.cells[g - 1][m].p_U;
+}
+
 // The diagnosis of cell (g, m), with D1 = V[g-1][m] - V[g-2][m] and D2 = V[g][m] - V[g-1][m], the
 // first that applies (docs/levels-format.md, "Diagnosis"):
 //   roundoff        D1 or D2 is at the noise level (noise.hpp), every zero difference included;
 //   oscillating     D1 and D2 differ in sign;
-//   divergent       |D2| >= |D1|;
-//   non-asymptotic  |p_U - p_m| > tolerance, or p_U is NA; with exact values also when p_E departs
-//                   from p_m (effective_order_departs);
+//   divergent       D2 does not shrink against D1, each weighed by the step it spans: an
+//                   apparent order <= 0 (differences_grow; |D2| >= |D1| with a constant ratio);
+//   non-asymptotic  |p_U - p_ref| > tolerance, or p_U is NA; with exact values also when p_E
+//                   departs from p_ref (effective_order_departs). p_ref is reference_order: p_m
+//                   with known orders, the coarser cell's p_U with apparent orders (none for the
+//                   first p_U of a column, which is then ok);
 //   ok              otherwise.
 // `undefined` (NA) with a single difference above the noise, or none. A value that is NA (apparent
 // orders) repeats the diagnosis of the cell whose order was refused.
@@ -67,16 +80,16 @@ void diagnose(Triangle<Real>& t, const Settings<Real>& settings) {
             const Cell<Real>& c2 = t.cells[g - 2][m];
             const Real d1 = *c1.value - *c2.value;
             const bool d1_noise = abs(d1) <= difference_noise(t, settings, g - 1, m);
-            const Real p_m = settings.order(m);
+            const std::optional<Real> p_ref = reference_order(t, settings, g, m);
             if (d1_noise || d2_noise)
                 cell.diagnosis = Diagnosis::roundoff;
             else if (!same_sign(d1, d2))
                 cell.diagnosis = Diagnosis::oscillating;
-            else if (abs(d2) >= abs(d1))
+            else if (differences_grow(t, m, g, d1, d2))
                 cell.diagnosis = Diagnosis::divergent;
-            else if (!cell.p_U || abs(*cell.p_U - p_m) > settings.order_tolerance)
+            else if (!cell.p_U || (p_ref && abs(*cell.p_U - *p_ref) > settings.order_tolerance))
                 cell.diagnosis = Diagnosis::non_asymptotic;
-            else if (effective_order_departs(t, settings, g, m, p_m))
+            else if (p_ref && effective_order_departs(t, settings, g, m, *p_ref))
                 cell.diagnosis = Diagnosis::non_asymptotic;
             else
                 cell.diagnosis = Diagnosis::ok;

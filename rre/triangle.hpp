@@ -269,6 +269,32 @@ std::optional<Real> difference_ratio(const Triangle<Real>& t, int m, int g, cons
     return finite_or_na(Real(((*gamma)[1] - (*gamma)[0]) / fine));
 }
 
+// The value of D[g-1][m] / D[g][m] at which the apparent order of cell (g, m) is zero: the limit
+// of difference_ratio as p -> 0+. Differences of a converging sequence shrink faster than this,
+// growing (divergent) ones do not. With a constant ratio it is 1 (|D2| >= |D1| is growth); with a
+// varying one each difference is weighted by the step it spans: for m = 0,
+// ln(h[g-2]/h[g-1]) / ln(h[g-1]/h[g]), since h^p - h'^p -> p ln(h/h') as p -> 0; for m > 0 the
+// model ratio at p = 2^-20, which differs from the limit by O(p) (a 1e-6 change of a threshold).
+template <class Real>
+std::optional<Real> zero_order_ratio(const Triangle<Real>& t, int m, int g) {
+    using std::log;
+    if (t.spacing.constant) return Real(1);
+    const std::vector<Real>& h = t.spacing.h;
+    if (g < 2 || g >= static_cast<int>(h.size())) return std::nullopt;
+    if (m == 0) return finite_or_na(Real(log(Real(h[g - 2] / h[g - 1])) / log(Real(h[g - 1] / h[g]))));
+    return difference_ratio(t, m, g, Real(1) / 1048576);
+}
+
+// Whether the differences D1 = D[g-1][m], D2 = D[g][m] (non-zero, of one sign) fail to shrink:
+// an apparent order <= 0, weighting each difference by its step (zero_order_ratio).
+template <class Real>
+bool differences_grow(const Triangle<Real>& t, int m, int g, const Real& d1, const Real& d2) {
+    using std::abs;
+    const std::optional<Real> threshold = zero_order_ratio(t, m, g);
+    if (!threshold || !(*threshold > 0)) return abs(d2) >= abs(d1);
+    return abs(d1) <= *threshold * abs(d2);
+}
+
 // The order p for which the model ratio `ratio(p)` (value_ratio or difference_ratio) equals
 // exp(log_target), for a varying spacing. Celik et al. (2008), step 3, solve the three-grid case by
 // the fixed-point iteration p = (ln|eps32/eps21| + q(p)) / ln r21; in the form used here,

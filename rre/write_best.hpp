@@ -32,7 +32,10 @@ std::string write_best(const Options& options, const levels::LevelsTable& table,
             row.insert(row.end(), {prepared.np[best.g], levels::format_real(prepared.h[best.g]), std::to_string(best.m),
                                    cell_text(best.value), cell_text(best.uncertainty), cell_text(best.safety_factor),
                                    cell_text(best.p_m), cell_text(best.p_U), cell_text(best.error_estimate),
-                                   cell_text(best.noise), diagnosis_name(triangle.cells[best.g][best.m].diagnosis)});
+                                   cell_text(best.noise),
+                                   best.kind.empty() ? diagnosis_name(triangle.cells[best.g][best.m].diagnosis)
+                                                     : best.kind.c_str()});
+            if (!best.kind.empty()) notes.push_back(options.vars[v] + ": " + best.kind + " estimate: " + best_kind_note(best.kind));
         }
         if (with_error) {
             std::optional<Real> error, abs_error;
@@ -46,8 +49,12 @@ std::string write_best(const Options& options, const levels::LevelsTable& table,
     writer.comment(input_line(table, type));
     writer.comment(settings_line(options, prepared, epsilons));
     writer.comment("uncertainty = F_s error_estimate + noise; error_estimate = |V[g][m] - V[g-1][m]| / (r(p_m) - 1); "
-                   "F_s = F_0 max(1, (r(p_m) - 1) / (r(p_U) - 1)), F_0 = 1.25 when the coarser cell is ok too, 3 when it "
-                   "has a single difference; only ok cells; abstain when none qualifies");
+                   "ok cells: F_s = F_0 max(1, (r(p_m) - 1) / (r(p_U) - 1)), F_0 = 1.25 when the coarser cell is ok too, 3 "
+                   "when it has a single difference; non-asymptotic cells with 1/2 < P = p_U/p_m < 2 and a departure "
+                   "that does not grow: F_s = FS(P) (r(p_m) - 1) / (r(p_U) - 1), FS = 2.45 - 0.85 P (P <= 1), "
+                   "16.4 P - 14.8 (P > 1) (Xing and Stern 2010); a candidate a finer value of its column contradicts "
+                   "(further than U) is dropped; else a constant sequence gives its finest value with U from the noise, "
+                   "two or three levels a two-level estimate (F_s = 3); abstain when none qualifies");
     for (const auto& line : noise_lines) writer.comment(line);
     for (const auto& note : notes) writer.comment(note);
     for (const auto& row : rows) writer.row(row);
