@@ -8,7 +8,8 @@
 //  - an ok cell whose coarser neighbour is ok (F_s = 1.25 max(1, (r(p_ref)-1)/(r(p_U)-1)):
 //    Roache's factor for a confirmed order, widened as p_U falls below p_ref) or has a single
 //    difference (the same with 3, Roache's factor for an order seen once);
-//  - a pre-asymptotic cell: non-asymptotic with 1/2 < p_U/p_ref < 2, whose departure |p_U - p_ref|
+//  - a pre-asymptotic cell: non-asymptotic with p_ref/2 <= p_U <= 2 p_ref (within the order
+//    tolerance), whose departure |p_U - p_ref|
 //    does not grow under refinement (the coarser neighbour departs at least as far, or has a
 //    single difference; after an ok neighbour a departure is a late term). F_s eps = FS(P) |D2| / (r(p_U) - 1), Xing and Stern's factor of
 //    safety (pre_asymptotic_safety), which grows with the departure of P = p_U/p_ref from 1.
@@ -62,8 +63,10 @@ Real pre_asymptotic_safety(const Real& P) {
     return Real(Real(164) / 10 * P - Real(148) / 10);
 }
 
-// A departure is gross, and the cell abstains, when P = p_U / p_ref falls outside
-// [1 / gross_departure, gross_departure]: Xing and Stern fitted their factor on 0 < P < 2.
+// A departure is gross, and the cell abstains, when p_U falls outside
+// [p_ref / gross_departure, p_ref gross_departure] by more than the order tolerance: Xing and
+// Stern fitted their factor on 0 < P < 2. The tolerance keeps P = 1/2 exactly (an odd term left
+// where an even one was removed: h^3 against p_m = 6) off the edge.
 template <class Real>
 Real gross_departure() {
     return Real(2);
@@ -135,11 +138,10 @@ bool contradicted_by_finer_levels(const Triangle<Real>& t, const Settings<Real>&
     return false;
 }
 
-// |p_U - p_ref| / p_ref departs moderately: outside the tolerance, within the gross limit.
+// p_U departs from p_ref moderately: within the gross limits (gross_departure).
 template <class Real>
-bool moderate_departure(const Real& p_U, const Real& p_ref) {
-    const Real P = p_U / p_ref;
-    return P > 1 / gross_departure<Real>() && P < gross_departure<Real>();
+bool moderate_departure(const Real& p_U, const Real& p_ref, const Real& tolerance) {
+    return p_U >= p_ref / gross_departure<Real>() - tolerance && p_U <= p_ref * gross_departure<Real>() + tolerance;
 }
 
 }  // namespace detail
@@ -171,7 +173,7 @@ BestEstimate<Real> best_estimate(const Triangle<Real>& t, const Settings<Real>& 
                 // Pre-asymptotic: a moderate departure that does not grow under refinement (the
                 // coarser cell departs at least as far, or has a single difference). An order that
                 // departs after an ok cell is a term appearing late, not a cell entering the range.
-                if (!detail::moderate_departure(*cell.p_U, *p_ref)) continue;
+                if (!detail::moderate_departure(*cell.p_U, *p_ref, settings.order_tolerance)) continue;
                 const Real departure = abs(*cell.p_U - *p_ref);
                 if (neighbour == Diagnosis::non_asymptotic) {
                     const std::optional<Real> coarse_ref = detail::reference_order(t, settings, g - 1, m);

@@ -216,18 +216,31 @@ inline FitResult polynomial_fit(const std::vector<lsq_float>& x, const std::vect
 
 // The procedure on levels h (coarse to fine, strictly decreasing) and values phi; the uncertainty
 // is that of the finest level's value.
+//
+// With the formal order p_th (`formal_order`, rre --lsq --p0 P) the procedure is the paper's for a
+// method of order p_th, as the paper scales it from p_th = 2: with s = p_th / 2 the fits 1, 2 and
+// 12 are phi_0 + alpha h^s, phi_0 + alpha h^{p_th} and phi_0 + alpha_1 h^s + alpha_2 h^{p_th}
+// (for p_th = 2 exactly the paper's), and every threshold on p is scaled by s: the RE fit for
+// 0.5 s <= p <= p_th, the fits 1 and 2 for p > p_th, F_s = 1.25 for 0.5 s <= p < 1.05 p_th.
+// Without it, p_th = 2. With three levels (p_th given) the observed order cannot be fitted with a
+// residual to judge it by (three parameters on three points), so the estimate is that of fit 2,
+// the formal order alone, with F_s = 3 (Roache's factor for an order the data do not confirm).
 template <class Real>
-LsqReport<Real> eca_hoekstra(const std::vector<Real>& h, const std::vector<Real>& phi) {
+LsqReport<Real> eca_hoekstra(const std::vector<Real>& h, const std::vector<Real>& phi,
+                             const std::optional<Real>& formal_order = std::nullopt) {
     using detail::lsq_float;
     using std::abs;
     using std::max;
     LsqReport<Real> r;
     const std::size_t n = phi.size();
     r.levels = static_cast<int>(n);
-    if (n < 4) {
-        r.note = "the least-squares fits need four levels or more";
+    const bool three_levels = n == 3 && formal_order;
+    if (n < 4 && !three_levels) {
+        r.note = formal_order ? "the least-squares fits need three levels or more with the formal order"
+                              : "the least-squares fits need four levels or more, or three with the formal order (--p0)";
         return r;
     }
+    const lsq_float unit = formal_order ? static_cast<lsq_float>(*formal_order) / 2 : 1.0L;  // s = p_th / 2
     const std::size_t finest = n - 1;
     Real scale = 0;
     for (const Real& v : phi) scale = max(scale, Real(abs(v - phi[finest])));
@@ -243,17 +256,21 @@ LsqReport<Real> eca_hoekstra(const std::vector<Real>& h, const std::vector<Real>
         inverse_sum += 1 / x[i];
     }
     for (std::size_t i = 0; i < n; ++i) weighted[i] = (1 / x[i]) / inverse_sum;
+    std::vector<lsq_float> xs(n);  // x^s: the fits 1, 2, 12 are polynomials in it
+    for (std::size_t i = 0; i < n; ++i) xs[i] = unit == 1 ? x[i] : std::pow(x[i], unit);
 
     struct Candidate {
         detail::FitResult fit;
         LsqFit kind;
         bool weighted;
     };
-    const Candidate re_plain{detail::re_fit(x, y, unweighted), LsqFit::re, false};
-    const Candidate re_weighted{detail::re_fit(x, y, weighted), LsqFit::re, true};
     std::vector<Candidate> polynomial;
-    for (LsqFit kind : {LsqFit::first, LsqFit::second, LsqFit::first_second})
-        for (bool w : {false, true}) polynomial.push_back({detail::polynomial_fit(x, y, w ? weighted : unweighted, kind), kind, w});
+    for (LsqFit kind : {LsqFit::first, LsqFit::second, LsqFit::first_second}) {
+        if (three_levels && kind == LsqFit::first_second) continue;
+        for (bool w : {false, true}) polynomial.push_back({detail::polynomial_fit(xs, y, w ? weighted : unweighted, kind), kind, w});
+    }
+    const Candidate re_plain{three_levels ? detail::FitResult{} : detail::re_fit(x, y, unweighted), LsqFit::re, false};
+    const Candidate re_weighted{three_levels ? detail::FitResult{} : detail::re_fit(x, y, weighted), LsqFit::re, true};
 
     // The observed order: the RE fit with the smaller sigma.
     const Candidate* re = nullptr;
@@ -276,15 +293,19 @@ LsqReport<Real> eca_hoekstra(const std::vector<Real>& h, const std::vector<Real>
         return best;
     };
     const Candidate* chosen = nullptr;
-    if (r.p_established && p >= 0.5L && p <= 2) {
+    if (three_levels) {
+        chosen = best_of({LsqFit::second});
+        r.branch = "three levels: the fit 2 with the formal order alone (fitting p needs four), F_s = 3";
+    } else if (r.p_established && p >= 0.5L * unit && p <= 2 * unit) {
         chosen = re;
-        r.branch = "0.5 <= p <= 2: the RE fit";
-    } else if (r.p_established && p > 2) {
+        r.branch = formal_order ? "0.5 s <= p <= p_th: the RE fit" : "0.5 <= p <= 2: the RE fit";
+    } else if (r.p_established && p > 2 * unit) {
         chosen = best_of({LsqFit::first, LsqFit::second});
-        r.branch = "p > 2: the best of the fits 1 and 2";
+        r.branch = formal_order ? "p > p_th: the best of the fits 1 and 2" : "p > 2: the best of the fits 1 and 2";
     } else {
         chosen = best_of({LsqFit::first, LsqFit::second, LsqFit::first_second});
-        r.branch = r.p_established ? "p < 0.5: the best of the fits 1, 2 and 12"
+        r.branch = r.p_established ? (formal_order ? "p < 0.5 s: the best of the fits 1, 2 and 12"
+                                                   : "p < 0.5: the best of the fits 1, 2 and 12")
                                    : "p not established (anomalous data): the best of the fits 1, 2 and 12";
     }
     if (!chosen) {
@@ -302,7 +323,7 @@ LsqReport<Real> eca_hoekstra(const std::vector<Real>& h, const std::vector<Real>
         hi = std::max(hi, v);
     }
     const lsq_float range = (hi - lo) / static_cast<lsq_float>(n - 1);
-    const bool reliable = r.p_established && p >= 0.5L && p < 2.1L && sigma < range;
+    const bool reliable = !three_levels && r.p_established && p >= 0.5L * unit && p < 2.1L * unit && sigma < range;
     const lsq_float safety = reliable ? 1.25L : 3.0L;
     lsq_float u;
     if (sigma < range)

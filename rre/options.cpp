@@ -20,8 +20,8 @@ const char* usage =
     "       rre --best [FILE|-] [--var COLUMN]... [the same options]\n"
     "       rre --gci  [FILE|-] [--var COLUMN]... [--exact... | --exact-column...] [--precision TYPE]\n"
     "                  [--format text|csv|json|markdown|latex] [-o FILE]\n"
-    "       rre --lsq  [FILE|-] [--var COLUMN]... [--exact... | --exact-column...] [--precision TYPE]\n"
-    "                  [--format F] [-o FILE]";
+    "       rre --lsq  [FILE|-] [--var COLUMN]... [--p0 P] [--exact... | --exact-column...]\n"
+    "                  [--precision TYPE] [--format F] [-o FILE]";
 
 const char* about =
     "Repeated Richardson extrapolation of the columns of a levels file (docs/levels-format.md):\n"
@@ -92,7 +92,8 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
     parser.texts("var", vars, "COLUMN", "column to extrapolate, repeatable or a comma-separated list (default psi_mid, "
                                         "which the file must then have)")
         .text("orders", orders, "MODE", "known: p_m = p0 + m dp (Eq. 33-34, default); apparent: p_U (Eq. 35-36)")
-        .text("p0", p0, "P", "orders p_m = P + m D (default 2, 2); with apparent orders the orders p_U is checked against")
+        .text("p0", p0, "P", "orders p_m = P + m D (default 2, 2); with apparent orders cells are judged against the p_U "
+              "measured one level coarser instead; with --lsq, the formal order p_th")
         .text("dp", dp, "D", "see --p0")
         .texts("exact", options.exact_values, "VALUE", "exact solution, one per --var: adds error, abs_error, p_E (Eq. 25)")
         .texts("exact-column", options.exact_columns, "COLUMN", "exact solution per level from a column, one per --var")
@@ -108,7 +109,8 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
               "relative tolerance within which the refinement ratio counts as constant (default 1e-6)")
         .flag("best", best, "best estimate and its uncertainty per variable without the exact solution, or abstain")
         .flag("gci", gci, "the three-grid GCI (Celik et al. 2008) of every three successive levels")
-        .flag("lsq", lsq, "the least-squares uncertainty of Eca and Hoekstra (2014), four levels or more")
+        .flag("lsq", lsq, "the least-squares uncertainty of Eca and Hoekstra (2014), four levels or more; with --p0 P "
+                         "(the formal order) three or more")
         .text("format", format, "F", "text (default), csv, json; --gci also markdown, latex")
         .text("output,o", output, "FILE", "write FILE atomically instead of standard output")
         .positional("FILE", inputs, 1);
@@ -123,11 +125,11 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
     if (options.mode == Mode::gci || options.mode == Mode::lsq) {
         const char* mode = mode_option(options.mode);
         for (const char* unused : {"orders", "p0", "dp", "max-m", "order-tolerance", "noise-factor", "ratio-tolerance"})
-            if (parser.given(unused))
+            if (parser.given(unused) && !(options.mode == Mode::lsq && std::string(unused) == "p0"))
                 throw UsageError(std::string(mode) + " does not use --" + unused +
                                  (options.mode == Mode::gci
                                       ? " (the procedure estimates its own order from each three levels)"
-                                      : " (the procedure fits its own orders to all levels)"));
+                                      : " (the procedure fits its own orders; --p0 gives it the formal order)"));
     }
 
     if (!inputs.empty()) options.input = inputs.front();
@@ -147,7 +149,10 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
         else
             throw UsageError("--orders " + *orders + ": expected known or apparent");
     }
-    if (p0) options.p0 = *p0;
+    if (p0) {
+        options.p0 = *p0;
+        options.p0_given = true;
+    }
     if (dp) options.dp = *dp;
     check_number("p0", options.p0);
     check_number("dp", options.dp);
@@ -207,6 +212,7 @@ std::string command_text(const Options& options) {
         text += std::string(" --orders ") + (options.orders == Orders::known ? "known" : "apparent");
         text += " --p0 " + options.p0 + " --dp " + options.dp;
     }
+    if (options.mode == Mode::lsq && options.p0_given) text += " --p0 " + options.p0;
     for (const auto& value : options.exact_values) text += " --exact " + value;
     for (const auto& column : options.exact_columns) text += " --exact-column " + column;
     if (options.max_m) text += " --max-m " + std::to_string(*options.max_m);

@@ -28,6 +28,7 @@ struct Options {
     bool vars_given = false;
     Orders orders = Orders::known;
     std::string p0 = "2";  // numbers stay text until the working type is known
+    bool p0_given = false;  // --p0 given: with --lsq, the formal order of Eca and Hoekstra's procedure
     std::string dp = "2";
     // --exact VALUE / --exact-column COLUMN: none, or one per --var in the same order.
     std::vector<std::string> exact_values;

@@ -164,12 +164,15 @@ Prepared<Real> prepare(const Options& options, const levels::LevelsTable& table)
     const int levels_count = static_cast<int>(table.rows.size());
     prepared.spacing = spacing_of(prepared.h, ratio_tolerance, table.source, table.row_lines);
     if (options.mode == Mode::gci || options.mode == Mode::lsq) {
-        const int needed = options.mode == Mode::gci ? 3 : 4;
+        const int needed = options.mode == Mode::gci || options.p0_given ? 3 : 4;
         if (levels_count < needed)
             throw levels::InputError(table.source, 0,
                                      std::string(options.mode == Mode::gci ? "--gci" : "--lsq") + " needs " +
                                          std::to_string(needed) + " levels, the file has " +
-                                         std::to_string(levels_count) + " (add levels)");
+                                         std::to_string(levels_count) +
+                                         (options.mode == Mode::lsq && !options.p0_given
+                                              ? " (add levels, or give the formal order with --p0 for three)"
+                                              : " (add levels)"));
         return prepared;
     }
     const char* mode_name = options.orders == Orders::known ? "known" : "apparent";

@@ -19,13 +19,18 @@ std::string write_lsq(const Options& options, const levels::LevelsTable& table, 
     levels::LevelsWriter writer(provenance<Real>(options, type), columns);
     writer.comment(input_line(table, type));
     writer.comment("least-squares uncertainty of the finest level, Eca and Hoekstra (2014), J. Comput. Phys. 262, "
-                   "104-130, for a nominally second-order method; " +
-                   spacing_text(prepared.spacing));
+                   "104-130, " +
+                   (options.p0_given ? "formal order p_th = " + options.p0 +
+                                           ": fits 1, 2, 12 in h^s, h^p_th, both (s = p_th/2), thresholds on p scaled by s"
+                                     : std::string("for a nominally second-order method (p_th = 2, --p0 gives another)")) +
+                   "; " + spacing_text(prepared.spacing));
     writer.comment("uncertainty = F_s epsilon + sigma + deviation if sigma < data_range, else "
                    "3 (sigma / data_range) (epsilon + sigma + deviation)");
     std::vector<std::vector<std::string>> rows;
     for (std::size_t v = 0; v < prepared.vars.size(); ++v) {
-        const LsqReport<Real> r = eca_hoekstra(prepared.h, prepared.vars[v]);
+        const LsqReport<Real> r =
+            eca_hoekstra(prepared.h, prepared.vars[v],
+                         options.p0_given ? std::optional<Real>(option_value<Real>("p0", options.p0)) : std::nullopt);
         const Real value = prepared.vars[v][finest];
         const bool computed = r.note.empty();
         writer.comment(options.vars[v] + ": " + (computed ? r.branch : r.note) +

@@ -223,26 +223,43 @@ TEST_CASE("rre --best writes one row per variable with the documented columns", 
     CHECK_THAT(csv, Catch::Contains("\nvar,Np,h,m,value,uncertainty,F_s,p_m,p_U,error_estimate,noise,diagnosis\n"));
 }
 
-TEST_CASE("rre --best abstains with fewer than three levels and where no cell is ok", "[best]") {
-    // v = 1 + h^2/4 at h = 1/2, 1/4: one difference, which no diagnosis can judge.
+TEST_CASE("rre --best: two levels give the weaker two-level estimate; gross departures abstain", "[best]") {
+    // v = 1 + h^2/4 at h = 1/2, 1/4: one difference, which no diagnosis can judge. The two-level
+    // estimate: U = 3 |D| / (2^2 - 1) = |D| = 3/64 (F_s = 3); the true error of the finest value is
+    // h^2/4 = 1/64.
     const std::string two =
         "# g\nh v\n5.0e-1 1.06250000000000000000000000000000000e+00\n2.5e-1 1.01562500000000000000000000000000000e+00\n";
-    const std::string out = testing::run_rre("--best --var v", two);
-    const auto t = run_to_table("--best --var v", two);
-    CHECK(t.rows[0][t.column_index("diagnosis")] == "abstain");
-    CHECK(t.rows[0][t.column_index("value")] == "NA");
-    CHECK(t.rows[0][t.column_index("uncertainty")] == "NA");
-    CHECK_THAT(out, Catch::Contains("# v: abstain: fewer than three levels"));
-    // v = 1 + h/4 (exact binary values) told p_m = 2, 4, ...: every cell with two differences is
-    // non-asymptotic (p_U = 1), none is ok, and --best says so instead of guessing.
+    const std::string out = testing::run_rre("--best --var v --exact 1", two);
+    const auto t = run_to_table("--best --var v --exact 1", two);
+    CHECK(t.rows[0][t.column_index("diagnosis")] == "two-level");
+    // (plus the noise floor of the value, ten times its 36-digit representation noise)
+    CHECK(testing::near_relative(t.column<float128>("uncertainty")[0], float128(3) / 64, float128(1e-30)));
+    CHECK(t.column<float128>("abs_error")[0] == float128(1) / 64);
+    CHECK_THAT(out, Catch::Contains("# v: two-level estimate: the weaker kind"));
+    // v = 1 + h/4 (exact binary values) told p_m = 2, 4, ...: column 0 has p_U = 1 = p_0 / 2, a
+    // moderate departure, constant along the column: a pre-asymptotic candidate with Xing and
+    // Stern's factor, FS(1/2) = 2.45 - 0.85/2 on |D| / (2^1 - 1), that is F_s = 2.025 (2^2 - 1) =
+    // 6.075 on |D| / (2^2 - 1). The true error of V[g][0] is h/4 = |D| / (2^1 - 1).
     std::string first_order = "# first order\nh v\n";
     for (int k = 1; k <= 8; ++k) {
         const float128 h = float128(1) / (1 << k);
         first_order += levels::format_real(h) + " " + levels::format_real(float128(1 + h / 4)) + "\n";
     }
-    const auto wrong = run_to_table("--best --var v", first_order);
-    CHECK(wrong.rows[0][wrong.column_index("diagnosis")] == "abstain");
-    CHECK_THAT(testing::run_rre("--best --var v", first_order), Catch::Contains("# v: abstain: no cell is ok (cells: "));
+    const auto wrong = run_to_table("--best --var v --exact 1", first_order);
+    CHECK(wrong.rows[0][wrong.column_index("diagnosis")] == "non-asymptotic");
+    CHECK(testing::near_relative(wrong.column<float128>("F_s")[0], float128(6075) / 1000,
+                                 float128(64) * testing::epsilon<float128>()));
+    CHECK(wrong.column<float128>("abs_error")[0] <= wrong.column<float128>("uncertainty")[0]);
+    // v = 1 + sqrt(h) on h = 4^-k (exact binary values) told p_m = 2, 4, ...: p_U = 1/2 in every
+    // column against 2, 4, ...: gross departures, no candidate, and --best says so.
+    std::string half_order = "# half order\nh v\n";
+    for (int k = 1; k <= 8; ++k) {
+        const float128 root = float128(1) / (1 << k);
+        half_order += levels::format_real(float128(root * root)) + " " + levels::format_real(float128(1 + root)) + "\n";
+    }
+    const auto gross = run_to_table("--best --var v", half_order);
+    CHECK(gross.rows[0][gross.column_index("diagnosis")] == "abstain");
+    CHECK_THAT(testing::run_rre("--best --var v", half_order), Catch::Contains("# v: abstain: no cell is ok (cells: "));
     // Told the right orders, p_m = 1 + m, one step removes the only term: the estimate is exact.
     const auto right = run_to_table("--best --var v --p0 1 --dp 1 --exact 1", first_order);
     CHECK(right.rows[0][right.column_index("diagnosis")] == "ok");
@@ -258,7 +275,7 @@ TEST_CASE("rre --best: F_s grows as p_U falls below p_m, and the noise of the va
         const float128 h = float128(1) / (1 << k);
         text += levels::format_real(h) + " " + levels::format_real(float128(1 + h * h + h * h * h / 1000)) + "\n";
     }
-    const auto t = run_to_table("--best --var v --exact 1", text);
+    const auto t = run_to_table("--best --var v --exact 1 --max-m 0", text);
     REQUIRE(t.rows[0][t.column_index("diagnosis")] == "ok");
     const float128 f_s = t.column<float128>("F_s")[0], p_u = t.column<float128>("p_U")[0];
     const float128 p_m = t.column<float128>("p_m")[0];

@@ -91,5 +91,6 @@ TEST_CASE("rre --lsq writes one row per variable and refuses too few levels", "[
     }
     CHECK(t.rows[0][t.column_index("fit")] == "RE");
     const std::string three = "# g\nh v\n0.5 1.1\n0.25 1.03\n0.125 1.01\n";
-    CHECK_THROWS_WITH(testing::run_rre("--lsq --var v", three), "--lsq needs 4 levels, the file has 3 (add levels)");
+    CHECK_THROWS_WITH(testing::run_rre("--lsq --var v", three),
+                      "--lsq needs 4 levels, the file has 3 (add levels, or give the formal order with --p0 for three)");
 }

@@ -227,7 +227,8 @@ TEST_CASE("bad command lines are usage errors", "[program][errors]") {
           "with 2 --var, give as many exact solutions (one per --var, in the same order) or none; got 1");
     CHECK(usage("--var a, --best") == "--var 'a,': an empty column name");
     CHECK(usage("--best --lsq") == "--best, --gci and --lsq exclude each other: choose one");
-    CHECK(usage("--lsq --p0 1") == "--lsq does not use --p0 (the procedure fits its own orders to all levels)");
+    CHECK(usage("--lsq --p0 1") == "accepted");  // the formal order of Eca and Hoekstra's procedure
+    CHECK(usage("--lsq --dp 1") == "--lsq does not use --dp (the procedure fits its own orders; --p0 gives it the formal order)");
     CHECK(usage("--format html") == "--format html: expected text, csv or json");
     CHECK(usage("--order-tolerance 0") == "--order-tolerance 0: must be positive");
     CHECK(usage("--ratio-tolerance 2") == "--ratio-tolerance 2: must be below 1");
