@@ -9,10 +9,12 @@
 //    Roache's factor for a confirmed order, widened as p_U falls below p_ref) or has a single
 //    difference (the same with 3, Roache's factor for an order seen once);
 //  - a pre-asymptotic cell: non-asymptotic with p_ref/2 <= p_U <= 2 p_ref (within the order
-//    tolerance), whose departure |p_U - p_ref|
-//    does not grow under refinement (the coarser neighbour departs at least as far, or has a
-//    single difference; after an ok neighbour a departure is a late term). F_s eps = FS(P) |D2| / (r(p_U) - 1), Xing and Stern's factor of
-//    safety (pre_asymptotic_safety), which grows with the departure of P = p_U/p_ref from 1.
+//    tolerance), whose departure |p_U - p_ref| does not grow under refinement (the coarser
+//    neighbour departs at least as far, or has a single difference; after an ok neighbour a
+//    departure is a late term). F_s = FS(P) max(1, (r(p_ref)-1)/(r(p_U)-1)): Xing and Stern's
+//    factor of safety (pre_asymptotic_safety), which grows with the departure of P = p_U/p_ref
+//    from 1, on the larger of the Richardson estimates with p_U and with p_ref (Xing and Stern
+//    apply it to the one with p_U; an order above the nominal one is not trusted to shrink U).
 // A candidate is dropped when a finer value of its column lies further than U (plus that value's
 // noise) from it (contradicted_by_finer_levels: the guard against terms that appear late). The
 // smallest U wins (ties: the coarser level, then the lower m). Without one: a constant sequence
@@ -102,7 +104,7 @@ BestEstimate<Real> candidate_estimate(const Triangle<Real>& t, const Settings<Re
     if (!r_m || !r_u || !(*r_m > 1) || !(*r_u > 1)) return e;
     e.error_estimate = finite_or_na(Real(abs(*cell.value - *coarse.value) / (*r_m - 1)));
     if (pre_asymptotic)
-        e.safety_factor = pre_asymptotic_safety(Real(*cell.p_U / p_ref)) * (*r_m - 1) / (*r_u - 1);
+        e.safety_factor = pre_asymptotic_safety(Real(*cell.p_U / p_ref)) * max(Real(1), Real((*r_m - 1) / (*r_u - 1)));
     else
         e.safety_factor = base_safety * max(Real(1), Real((*r_m - 1) / (*r_u - 1)));
     e.noise = value_noise(t, settings, g, m);

@@ -52,22 +52,27 @@ Outcome evaluate(const std::string& method, const std::string& sequence, const s
     options.input = path;
     options.vars = {"value"};
     options.vars_given = true;
-    options.mode = method == "best" ? rre::Mode::best : rre::Mode::lsq;
+    options.mode = method == "best" ? rre::Mode::best : method == "gci" ? rre::Mode::gci : rre::Mode::lsq;
     if (method == "best") {
         options.p0 = p0;
         options.dp = dp;
     }
+    if (method == "lsq") {  // the formal order p_th
+        options.p0 = p0;
+        options.p0_given = true;
+    }
     const levels::LevelsTable out = parse(rre::run(options, data), "rre --" + method);
-    const auto row = out.rows[0];
-    const std::string value_text = row[out.column_index("value")];
-    const std::string u_text = row[out.column_index("uncertainty")];
+    // --gci: the finest three levels (the last row), phi1 with GCI_fine21_abs, the absolute GCI.
+    const auto row = method == "gci" ? out.rows.back() : out.rows[0];
+    const std::string value_text = row[out.column_index(method == "gci" ? "phi1" : "value")];
+    const std::string u_text = row[out.column_index(method == "gci" ? "GCI_fine21_abs" : "uncertainty")];
     Outcome o{sequence, kind, method, "NA", "NA", "NA", "NA", "abstained", std::nullopt};
     if (value_text == "NA" || u_text == "NA") return o;
     real100 value, u, exact;
     if (levels::parse_real(value_text, value) != levels::NumberProblem::none ||
         levels::parse_real(u_text, u) != levels::NumberProblem::none)
         throw levels::InputError(path, 0, "rre --" + method + " wrote a value or uncertainty that is not a number");
-    exact = data.column<real100>("exact").at(0);
+    exact = data.column<real100>("exact").back();
     using std::abs;
     const real100 error = abs(exact - value);
     o.value = short_text(value);
@@ -116,7 +121,7 @@ std::vector<std::string> check_targets(const std::vector<Outcome>& rows) {
 
 std::vector<std::string> summary(const std::vector<Outcome>& rows) {
     std::vector<std::string> lines;
-    for (const char* method : {"best", "lsq"}) {
+    for (const char* method : {"best", "lsq", "gci"}) {
         std::map<std::string, int> count;
         std::vector<real100> ratios, clean;
         std::string worst_name;
@@ -208,9 +213,9 @@ int body(const std::vector<std::string>& arguments) {
         const std::string path = data + "/" + row[name] + ".txt";
         const levels::LevelsTable table = levels::read_levels_file(path);
         rows.push_back(evaluate("best", row[name], row[kind], path, table, row[p0], row[dp]));
-        // Eca and Hoekstra's procedure is written for a nominally second-order method.
-        if (row[p0] == "2" && levels_count[r] >= 4)
-            rows.push_back(evaluate("lsq", row[name], row[kind], path, table, row[p0], row[dp]));
+        // Eca and Hoekstra's procedure with the formal order p_th = p0 (three levels or more).
+        if (levels_count[r] >= 3) rows.push_back(evaluate("lsq", row[name], row[kind], path, table, row[p0], row[dp]));
+        rows.push_back(evaluate("gci", row[name], row[kind], path, table, row[p0], row[dp]));
     }
     const std::string provenance = "rre_coverage --data " + data + "; " + cli::version_text();
     levels::LevelsWriter writer(provenance,

@@ -140,7 +140,8 @@ def rk4(f, y0, t_end, n):
 # Each entry: name, kind, the orders rre is told (p0, dp: p_m = p0 + m dp), the digits written,
 # a description, and a function returning (list of h, list of values, exact limit).
 # Kinds: clean, absent-terms, singular, log-terms, noisy, wrong-orders, oscillating,
-# few-levels, ratio-3, non-constant-ratio, exponential (rre/coverage/README.md).
+# few-levels, ratio-3, non-constant-ratio, pre-asymptotic, late-terms, constant, exponential
+# (rre/coverage/README.md).
 
 SEQUENCES = []
 
@@ -486,6 +487,95 @@ def _():
     values = [(1 - mpf(1) / n) ** n * (1 + mpf(10) ** -20 * gaussian("euler_fibonacci_noise_1e-20", g))
               for g, n in enumerate(ns)]
     return [mpf(1) / n for n in ns], values, mp.exp(-1)
+
+
+@sequence("trapezoid_log1p_uneven", "non-constant-ratio", 2, 2, 45,
+          "composite trapezoid rule for the integral of ln(1+x) over [0, 1] = 2 ln 2 - 1, "
+          "N = 4, 5, 6, 8, 10, 13, 16 (ratios 1.2 to 1.33, uneven)")
+def _():
+    ns = [4, 5, 6, 8, 10, 13, 16]
+    return [mpf(1) / n for n in ns], [trapezoid(mp.log1p, 0, 1, n) for n in ns], 2 * mp.log(2) - 1
+
+
+@sequence("central_difference_cos_uneven", "non-constant-ratio", 2, 2, 45,
+          "central difference of cos at 1/3 with h = 1/N, N = 10, 12, 20, 24, 40, 48, 80 "
+          "(ratios 1.2 and 1.67 alternating) -> -sin(1/3)")
+def _():
+    ns = [10, 12, 20, 24, 40, 48, 80]
+    x = mpf(1) / 3
+    hs = [mpf(1) / n for n in ns]
+    return hs, [(mp.cos(x + h) - mp.cos(x - h)) / (2 * h) for h in hs], -mp.sin(x)
+
+
+@sequence("central_difference_exp_3_levels_uneven", "few-levels", 2, 2, 60,
+          "central difference (e^h - e^-h)/(2h) of e^x at 0 on three levels h = 1/10, 1/12, 1/20 -> 1")
+def _():
+    hs = [mpf(1) / 10, mpf(1) / 12, mpf(1) / 20]
+    return hs, [mp.sinh(h) / h for h in hs], mpf(1)
+
+
+@sequence("midpoint_atan_4_levels_uneven", "few-levels", 2, 2, 60,
+          "composite midpoint rule for the integral of 1/(1+x^2) over [0, 2] = atan(2) on four levels, "
+          "N = 6, 9, 14, 20")
+def _():
+    ns = [6, 9, 14, 20]
+    f = lambda x: 1 / (1 + x * x)
+    return [mpf(2) / n for n in ns], [midpoint(f, 0, 2, n) for n in ns], mp.atan(2)
+
+
+@sequence("trapezoid_runge", "pre-asymptotic", 2, 2, 60,
+          "composite trapezoid rule for the integral of 1/(1+25 x^2) over [0, 1] = atan(5)/5, N = 2 .. 4096: "
+          "the high-order columns stay pre-asymptotic until h resolves the width 1/5")
+def _():
+    ns = powers(2, 1, 12)
+    f = lambda x: 1 / (1 + 25 * x * x)
+    return [mpf(1) / n for n in ns], [trapezoid(f, 0, 1, n) for n in ns], mp.atan(5) / 5
+
+
+@sequence("simpson_narrow_gaussian", "pre-asymptotic", 4, 2, 60,
+          "composite Simpson rule for the integral of e^(-30 x^2) over [0, 1] = sqrt(pi/30) erf(sqrt 30)/2, "
+          "N = 2 .. 2048 (orders 4, 6, 8, ..., reached late)")
+def _():
+    ns = powers(2, 1, 11)
+    f = lambda x: mp.exp(-30 * x * x)
+    exact = mp.sqrt(mp.pi / 30) * mp.erf(mp.sqrt(30)) / 2
+    return [mpf(1) / n for n in ns], [simpson(f, 0, 1, n) for n in ns], exact
+
+
+@sequence("trapezoid_exp_late_sqrt", "late-terms", 2, 2, 60,
+          "composite trapezoid rule for the integral of e^x + x^(1/2)/1000 over [0, 1] = e - 1 + 1/1500: "
+          "an h^1.5 term (the sqrt at 0) that the coarse levels do not show")
+def _():
+    ns = powers(2, 0, 13)
+    f = lambda x: mp.exp(x) + mp.sqrt(x) / 1000
+    return [mpf(1) / n for n in ns], [trapezoid(f, 0, 1, n) for n in ns], mp.e - 1 + mpf(1) / 1500
+
+
+@sequence("midpoint_cos_late_inverse_sqrt", "late-terms", 2, 2, 60,
+          "composite midpoint rule for the integral of cos(x) + x^(-1/2)/10000 over [0, 1] = sin(1) + 1/5000: "
+          "an h^0.5 term that the coarse levels do not show")
+def _():
+    ns = powers(2, 0, 13)
+    f = lambda x: mp.cos(x) + 1 / (10000 * mp.sqrt(x))
+    return [mpf(1) / n for n in ns], [midpoint(f, 0, 1, n) for n in ns], mp.sin(1) + mpf(1) / 5000
+
+
+@sequence("simpson_cubic_exact", "constant", 4, 2, 40,
+          "composite Simpson rule for the integral of x^3 - x + 1 over [0, 2] = 4: exact on every grid, "
+          "written with 40 digits")
+def _():
+    ns = powers(2, 1, 8)
+    f = lambda x: x ** 3 - x + 1
+    return [mpf(2) / n for n in ns], [simpson(f, 0, 2, n) for n in ns], mpf(4)
+
+
+@sequence("trapezoid_periodic_trig_exact", "constant", 2, 2, 50,
+          "composite trapezoid rule for the mean of cos(x)^2 + sin(2 x) over a period = 1/2: exact for N >= 3, "
+          "N = 3, 6, 12, ..., 384, written with 50 digits")
+def _():
+    ns = [3 * 2 ** k for k in range(0, 8)]
+    f = lambda x: mp.cos(x) ** 2 + mp.sin(2 * x)
+    return ([2 * mp.pi / n for n in ns], [trapezoid(f, 0, 2 * mp.pi, n) / (2 * mp.pi) for n in ns], mpf(1) / 2)
 
 
 @sequence("trapezoid_periodic", "exponential", 2, 2, 60,
