@@ -100,7 +100,17 @@ BestEstimate<Real> candidate_estimate(const Triangle<Real>& t, const Settings<Re
     e.p_U = cell.p_U;
     e.p_m = p_ref;
     const std::optional<Real> r_m = value_ratio(t, m, g, p_ref);
-    const std::optional<Real> r_u = cell.p_U ? value_ratio(t, m, g, *cell.p_U) : std::nullopt;
+    // The order the factor of safety sees: p_U, or a lower one that a finer ok or non-asymptotic
+    // cell of the column shows (an order that falls after the cell: a term appearing late).
+    std::optional<Real> p_low = cell.p_U;
+    for (int finer = g + 1; p_low && finer < static_cast<int>(t.cells.size()); ++finer) {
+        if (!cell_exists(t, finer, m)) continue;
+        const Cell<Real>& f = t.cells[finer][m];
+        if ((f.diagnosis == Diagnosis::ok || f.diagnosis == Diagnosis::non_asymptotic) && f.p_U && *f.p_U > 0 &&
+            *f.p_U < *p_low)
+            p_low = f.p_U;
+    }
+    const std::optional<Real> r_u = p_low ? value_ratio(t, m, g, *p_low) : std::nullopt;
     if (!r_m || !r_u || !(*r_m > 1) || !(*r_u > 1)) return e;
     e.error_estimate = finite_or_na(Real(abs(*cell.value - *coarse.value) / (*r_m - 1)));
     if (pre_asymptotic)

@@ -1,7 +1,7 @@
 // rre_coverage: the coverage benchmark of rre's error bars (rre/coverage/README.md). For every
-// sequence of the manifest (written by generate.py beside its levels files) it runs rre --best, and
-// --lsq where the procedure applies (a nominally second-order sequence, p0 = 2, four levels or
-// more), in-process through the library the rre program is, and compares the uncertainty U with
+// sequence of the manifest (written by generate.py beside its levels files) it runs rre --best,
+// rre --lsq with the formal order p0 of the manifest, and rre --gci (its finest three levels),
+// in-process through the library the rre program is, and compares the uncertainty U with
 // the true error |E| = |limit - value| in 100 digits. One table, deterministic:
 //   sequence kind method value U abs_error ratio outcome
 // outcome: bounded (|E| <= U), missed (|E| > U), abstained (no estimate). With --check it exits 1
@@ -92,30 +92,35 @@ real100 median(std::vector<real100> x) {
     return n % 2 ? x[n / 2] : (x[n / 2 - 1] + x[n / 2]) / 2;
 }
 
-// The targets (rre/coverage/README.md): every --best estimate bounds its error; the kinds whose
-// data are clean or merely noisy always get an estimate; the median |E|/U of the clean kind is at
-// least 1e-3 (the bars are not uselessly wide). Untrustworthy kinds (wrong orders, oscillation)
-// may be bounded or abstained: the first rule covers them.
-const std::vector<std::string> must_estimate = {"clean", "noisy", "non-constant-ratio"};
-const char* minimum_median = "1e-3";
+// The targets (rre/coverage/README.md): no --best or --lsq estimate misses its error; the kinds
+// whose data back an estimate always get one from --best; the median |E|/U of the clean kind is at
+// least 0.1 for --best and 1e-3 for --lsq (the bars are not uselessly wide). Untrustworthy kinds
+// (wrong orders, oscillation, log terms, exponential convergence) may be bounded or abstained: the
+// first rule covers them. --gci is reported, not held to a target (it has no abstention).
+const std::vector<std::string> must_estimate = {"clean",          "noisy",      "non-constant-ratio", "few-levels",
+                                                "ratio-3",        "absent-terms", "pre-asymptotic",   "late-terms",
+                                                "constant"};
+const std::map<std::string, const char*> minimum_median = {{"best", "1e-1"}, {"lsq", "1e-3"}};
 
 std::vector<std::string> check_targets(const std::vector<Outcome>& rows) {
     std::vector<std::string> failures;
-    std::vector<real100> clean;
-    for (const Outcome& o : rows) {
-        if (o.method != "best") continue;
-        if (o.outcome == "missed")
-            failures.push_back(o.sequence + ": --best missed, |E| = " + o.abs_error + " > U = " + o.uncertainty);
-        if (o.outcome == "abstained" &&
-            std::find(must_estimate.begin(), must_estimate.end(), o.kind) != must_estimate.end())
-            failures.push_back(o.sequence + ": --best abstained on a " + o.kind + " sequence");
-        if (o.kind == "clean" && o.ratio_value) clean.push_back(*o.ratio_value);
+    for (const auto& [method, minimum] : minimum_median) {
+        std::vector<real100> clean;
+        for (const Outcome& o : rows) {
+            if (o.method != method) continue;
+            if (o.outcome == "missed")
+                failures.push_back(o.sequence + ": --" + method + " missed, |E| = " + o.abs_error + " > U = " + o.uncertainty);
+            if (method == "best" && o.outcome == "abstained" &&
+                std::find(must_estimate.begin(), must_estimate.end(), o.kind) != must_estimate.end())
+                failures.push_back(o.sequence + ": --best abstained on a " + o.kind + " sequence");
+            if (o.kind == "clean" && o.ratio_value) clean.push_back(*o.ratio_value);
+        }
+        if (clean.empty())
+            failures.push_back("no clean sequence has an estimate from --" + method);
+        else if (median(clean) < real100(minimum))
+            failures.push_back("median |E|/U of --" + method + " over the clean sequences is " + short_text(median(clean)) +
+                               ", below " + minimum);
     }
-    if (clean.empty())
-        failures.push_back("no clean sequence has an estimate");
-    else if (median(clean) < real100(minimum_median))
-        failures.push_back("median |E|/U over the clean sequences is " + short_text(median(clean)) + ", below " +
-                           minimum_median);
     return failures;
 }
 
@@ -195,7 +200,7 @@ int body(const std::vector<std::string>& arguments) {
     std::string data = "rre/coverage/data", output = "-", tex;
     bool check = false;
     cli::Options parser("rre_coverage", "usage: rre_coverage [--data DIR] [-o FILE] [--tex FILE] [--check]",
-                        "The coverage benchmark of rre --best and --lsq on the sequences of DIR/sequences.txt "
+                        "The coverage benchmark of rre --best, --lsq and --gci on the sequences of DIR/sequences.txt "
                         "(rre/coverage/README.md): one row per sequence and method.");
     parser.text("data", data, "DIR", "the generated sequences (default rre/coverage/data)")
         .text("output,o", output, "FILE", "write the table to FILE instead of standard output")
@@ -220,9 +225,9 @@ int body(const std::vector<std::string>& arguments) {
     const std::string provenance = "rre_coverage --data " + data + "; " + cli::version_text();
     levels::LevelsWriter writer(provenance,
                                 {"sequence", "kind", "method", "value", "U", "abs_error", "ratio", "outcome"});
-    writer.comment("rre --best (p_m from the manifest) and rre --lsq (second-order sequences with four levels or more) "
-                   "on the sequences of " + data + "/sequences.txt; abs_error = |limit - value| in 100 digits, "
-                   "ratio = abs_error / U; numbers to six digits");
+    writer.comment("rre --best (p_m from the manifest), rre --lsq --p0 p0 (the formal order from the manifest) and "
+                   "rre --gci (the finest three levels: phi1, U = GCI_fine21_abs) on the sequences of " + data +
+                   "/sequences.txt; abs_error = |limit - value| in 100 digits, ratio = abs_error / U; numbers to six digits");
     for (const auto& line : summary(rows)) writer.comment(line);
     for (const Outcome& o : rows)
         writer.row({o.sequence, o.kind, o.method, o.value, o.uncertainty, o.abs_error, o.ratio, o.outcome});
