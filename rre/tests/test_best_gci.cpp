@@ -193,6 +193,24 @@ TEST_CASE("the --best uncertainty bounds the true error: three cases, both varia
     }
 }
 
+TEST_CASE("rre --best widens pre-asymptotic cells instead of dropping them: case III on N_p = 8 .. 2048",
+          "[best]") {
+    // Case III in binary128 from its closed form (above). On N_p = 8 .. 2048 the columns m = 5, 6
+    // have p_U = 12.4 and 14.4 against p_m = 12, 14: non-asymptotic by the 0.1 tolerance. With the
+    // ok cells alone the best is m = 4 at U = 1.8e-26; the pre-asymptotic cells must bound their
+    // error at U <= 1e-28. On the paper's levels (N_p up to 32768) U must stay below 1e-30.
+    for (const int finest : {11, 15}) {
+        const std::string text = levels_text<float128>(closed_form(3, finest), false);
+        for (const Outcome& o : best_of("", text)) {
+            INFO("N_p up to " << (1L << finest) << ", " << o.var << ": N_p = " << o.np << ", m = " << o.m << ", "
+                              << o.diagnosis << ", U " << levels::format_real(o.uncertainty) << ", |E| "
+                              << levels::format_real(o.abs_error));
+            CHECK(o.abs_error <= o.uncertainty);
+            CHECK(o.uncertainty <= float128(finest == 11 ? "1e-28" : "1e-30"));
+        }
+    }
+}
+
 TEST_CASE("rre --best writes one row per variable with the documented columns", "[best]") {
     const std::string text = levels_text<float128>(closed_form(1, 10), false);
     const std::string out = testing::run_rre("--best --var psi_mid --var psi_mean", text);
