@@ -2,7 +2,7 @@
 # The Debian packages of a goal are installed by one apt-get run, never two at once, none twice,
 # none forgotten. Stand-ins on PATH: dpkg-query (a package is installed once the stand-in apt-get
 # has installed it), apt-get (logs each call with its start and end, fails at once when another
-# apt-get holds the lock, as apt does, and takes a second), id (root) and cmake (builds nothing).
+# apt-get holds the lock, as apt does, and takes half a second), id (root), and cmake (tests/make/standins.sh).
 # `make -n paper` and `make -n check` run at the same time, then `make -n paper check`: make runs
 # the recipes of its included makefiles (the install stamps) even under -n, so the installs
 # happen, and nothing else does.
@@ -13,13 +13,12 @@ set -euo pipefail
 source_dir=$1
 shift
 overrides=("$@")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$(dirname "${BASH_SOURCE[0]}")/standins.sh"  # sets work
 bin=$work/bin
-mkdir -p "$bin"
-export STANDIN_STATE=$work/state STANDIN_LOG=$work/apt.log
+standins_install "$bin"  # then a dpkg-query, an apt-get and an id of this test's own
+export STANDIN_STATE=$work/state STANDIN_LOG=$work/calls.log STANDIN_APT_LOG=$work/apt.log
 mkdir -p "$STANDIN_STATE"
-touch "$STANDIN_STATE/installed" "$STANDIN_LOG"
+touch "$STANDIN_STATE/installed" "$STANDIN_APT_LOG"
 
 cat > "$bin/dpkg-query" <<'EOF'
 #!/usr/bin/env bash
@@ -31,44 +30,31 @@ exit 1
 EOF
 cat > "$bin/apt-get" <<'EOF'
 #!/usr/bin/env bash
-# apt-get update | apt-get install -y [-o OPTION] PACKAGE...: holds the lock for a second.
+# apt-get update | apt-get install -y [-o OPTION] PACKAGE...: holds the lock for half a second.
 exec 9> "$STANDIN_STATE/lock"
 if ! flock -n 9; then
     echo "E: Could not get lock $STANDIN_STATE/lock. It is held by another apt-get" >&2
-    echo "refused $$ ${RUN_TAG:-?} $*" >> "$STANDIN_LOG"
+    echo "refused $$ ${RUN_TAG:-?} $*" >> "$STANDIN_APT_LOG"
     exit 100
 fi
-echo "start $$ ${RUN_TAG:-?} $*" >> "$STANDIN_LOG"
-sleep 1
+echo "start $$ ${RUN_TAG:-?} $*" >> "$STANDIN_APT_LOG"
+sleep 0.5
 if [[ $1 == install ]]; then
     shift
     for arg in "$@"; do
         case $arg in -y) ;; -o) ;; *::*) ;; *) echo "$arg" >> "$STANDIN_STATE/installed" ;; esac
     done
 fi
-echo "end $$" >> "$STANDIN_LOG"
+echo "end $$" >> "$STANDIN_APT_LOG"
 EOF
 cat > "$bin/id" <<'EOF'
 #!/usr/bin/env bash
 echo 0
 EOF
-cat > "$bin/cmake" <<'EOF'
-#!/usr/bin/env bash
-# -S SRC -B DIR ...: writes DIR/CMakeCache.txt; --build DIR ...: "builds" the programs it is told.
-if [[ $1 == -S ]]; then mkdir -p "$4" && touch "$4/CMakeCache.txt"; fi
-if [[ $1 == --build ]]; then
-    mkdir -p "$2/bin"
-    for p in $STANDIN_PROGRAMS; do [[ -e $2/bin/$p ]] || { touch "$2/bin/$p"; chmod +x "$2/bin/$p"; }; done
-fi
-EOF
 chmod +x "$bin"/*
 
-# A make of its own, not a sub-make of whatever make runs the tests.
-unset MAKEFLAGS MFLAGS MAKELEVEL
 build=$work/build
-# The programs the stand-in cmake makes: the Makefile's list (PREBUILT=yes: no package check).
-STANDIN_PROGRAMS=$(make -s -C "$source_dir" PREBUILT=yes BUILD="$build" \
-    --eval 'standin-programs: ; @echo $(notdir $(SOLVER) $(PIPELINE_PROGRAMS))' standin-programs)
+STANDIN_PROGRAMS=$(standin_programs "$source_dir" "$build")
 export STANDIN_PROGRAMS PATH=$bin:$PATH
 run_make() {  # TAG GOAL...
     local tag=$1; shift
@@ -78,7 +64,7 @@ run_make() {  # TAG GOAL...
 fail() {
     echo "deps_install: $*" >&2
     for f in "$work"/make-*.log; do echo "---- $f (last lines)" >&2; tail -n 5 "$f" >&2; done
-    echo "---- apt-get log" >&2; cat "$STANDIN_LOG" >&2
+    echo "---- apt-get log" >&2; cat "$STANDIN_APT_LOG" >&2
     exit 1
 }
 
@@ -89,13 +75,13 @@ wait "$check_pid" || fail "make -n check failed"
 run_make both paper check || fail "make -n paper check failed"
 
 # No two apt-get runs at once: none refused its lock, and the log alternates start, end.
-! grep -q '^refused' "$STANDIN_LOG" || fail "an apt-get run found the lock held by another"
+! grep -q '^refused' "$STANDIN_APT_LOG" || fail "an apt-get run found the lock held by another"
 awk '$1 == "start" { if (running) bad = 1; running = $2 } $1 == "end" { running = "" } END { exit bad }' \
-    "$STANDIN_LOG" || fail "two apt-get runs overlapped"
+    "$STANDIN_APT_LOG" || fail "two apt-get runs overlapped"
 # One make run, at most one install; no package installed twice.
-installs=$(grep -c '^start .* install ' "$STANDIN_LOG" || true)
+installs=$(grep -c '^start .* install ' "$STANDIN_APT_LOG" || true)
 for tag in paper check both; do
-    n=$(grep -c "^start [0-9]* $tag install " "$STANDIN_LOG" || true)
+    n=$(grep -c "^start [0-9]* $tag install " "$STANDIN_APT_LOG" || true)
     ((n <= 1)) || fail "make ($tag) ran apt-get install $n times"
 done
 repeated=$(sort "$STANDIN_STATE/installed" | uniq -d)
@@ -110,6 +96,6 @@ for p in $needed; do
     grep -qx -- "$p" "$STANDIN_STATE/installed" || fail "package $p was never installed"
 done
 # The third run found every package installed.
-! grep -q '^start [0-9]* both ' "$STANDIN_LOG" || fail "make -n paper check ran apt-get again"
+! grep -q '^start [0-9]* both ' "$STANDIN_APT_LOG" || fail "make -n paper check ran apt-get again"
 echo "deps_install: $installs apt-get install runs for make -n paper and make -n check at once, none overlapping," \
      "$(wc -l < "$STANDIN_STATE/installed") packages, each once"
