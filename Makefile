@@ -330,8 +330,8 @@ $(foreach c,$(CASES),$(foreach v,$(VARS),$(foreach o,$(ORDERS),$(eval $(call rre
 DET_TABLES  := $(foreach n,1 3 4 5,$(TABLES)/table$(n).txt $(TABLES)/table$(n).tex)
 TIME_TABLES := $(TABLES)/table2.txt $(TABLES)/table2.tex
 
-# $(call three_way,CASES,VARS,ORDERS): the --rre/--exact-rre options and their files;
-# $(call levels_inputs,CASES): the --levels/--exact-levels ones.
+# $(call three_way_options,CASES,VARS,ORDERS): the --rre/--exact-rre options, three_way_files their
+# files; $(call levels_options,CASES) and levels_files: the --levels/--exact-levels ones.
 three_way_options = $(foreach c,$(1),$(foreach v,$(2),$(foreach o,$(3),\
   --rre $(ROMAN_$(c)):$(v):$(o)=$(call rre_file,$(c),$(v),$(o)) \
   --exact-rre $(ROMAN_$(c)):$(v):$(o)=$(call reference_rre_file,$(c),$(v),$(o)))))
