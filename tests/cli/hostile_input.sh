@@ -30,7 +30,7 @@ nul_in_token newline_in_file_name long_bad_token line_too_long utf8_bom unreadab
 directory_on_stdin zero_input too_many_columns column_named_twice
 endless_rows_duplicate_level digits_36_not_binary128 digits_beyond_100_noted
 help_to_full_device version_to_full_device version_to_closed_stdout
-levels_400_under_memory_cap mpfr_levels_under_memory_cap too_many_levels_for_memory"
+levels_300_under_memory_cap mpfr_levels_under_memory_cap too_many_levels_for_memory"
 atomic_cases="sigint_removes_temporary sigterm_removes_temporary sighup_removes_temporary
 sighup_ignored_keeps_writing sigquit_removes_temporary sigusr1_removes_temporary sigusr2_removes_temporary
 sigalrm_removes_temporary sigxfsz_removes_temporary sigpipe_removes_temporary sigrtmin_removes_temporary"
@@ -398,11 +398,12 @@ run_rre() {
                   grep -q '^rre: error: standard output: write error: Bad file descriptor' stderr.txt \
                       || fail "stderr: $(cat stderr.txt)" ;;
         # --- memory: O(levels^2) cells (the triangle), refused before allocating when it cannot fit ---
-        levels_400_under_memory_cap) # the coefficients of every cell on every input took 535 MB here
-                  level_rows 400 25 > $f
-                  capped 300000; succeed_capped $f --var v -o out400.txt
-                  # Known orders: level g (0-based) has m = 0 .. g, so 400 * 401 / 2 rows.
-                  [ "$(grep -vc '^#' out400.txt)" = $((1 + 400 * 401 / 2)) ] || fail "out400.txt has $(grep -vc '^#' out400.txt) lines, expected the header and 80200 rows" ;;
+        levels_300_under_memory_cap) # the coefficients of every cell on every input (300^3 / 2
+                  # binary128 numbers, 216 MB) did not fit under this cap; the cells themselves do
+                  level_rows 300 25 > $f
+                  capped 150000; succeed_capped $f --var v -o out300.txt
+                  # Known orders: level g (0-based) has m = 0 .. g, so 300 * 301 / 2 rows.
+                  [ "$(grep -vc '^#' out300.txt)" = $((1 + 300 * 301 / 2)) ] || fail "out300.txt has $(grep -vc '^#' out300.txt) lines, expected the header and 45150 rows" ;;
         mpfr_levels_under_memory_cap) # 45 digits: the 50-digit MPFR type, whose limbs are on the heap
                   level_rows 200 45 > $f
                   capped 300000; succeed_capped $f --var v -o out200.txt
