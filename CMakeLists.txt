@@ -36,8 +36,11 @@ endif()
 
 # The interface format: levels files, exact number text, atomic output, error types.
 add_library(levels_format STATIC format/levels_file.cpp format/atomic_file.cpp format/latex_text.cpp
-            format/message_text.cpp format/decimal.cpp format/exact_precision.cpp)
+            format/message_text.cpp format/decimal.cpp format/exact_precision.cpp format/table_text.cpp)
+# Its files are named both ways while the tree moves to path-qualified names: "format/decimal.hpp"
+# (from the project root) and "levels_file.hpp".
 target_include_directories(levels_format PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/format>
+                                                 $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
@@ -133,9 +136,14 @@ install(TARGETS solver rre RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(levels_format PROPERTIES EXPORT_NAME levels)
 set_target_properties(rre_method PROPERTIES EXPORT_NAME rre)
 install(TARGETS levels_format rre_method EXPORT sphrreTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# Every header of format/ (they include one another) and the method's headers of rre/ (header-only
-# templates on the floating type; they include the format's by plain name) under include/sphrre/.
-file(GLOB SPHRRE_LEVELS_HEADERS ${PROJECT_SOURCE_DIR}/format/*.hpp)
+# The public headers only, under include/sphrre/: the levels file with its number text, errors
+# and precision names (levels_file.hpp and what it includes), and the method's headers of rre/
+# (header-only templates on the floating type; they include the format's by plain name). The
+# rest of format/ (atomic output, exact decimals, LaTeX text, the precision choice) is the
+# programs' internals: compiled into the library, not part of its interface. consumer_test.sh
+# compiles every installed header together, so a public header that includes an internal one fails.
+set(SPHRRE_LEVELS_HEADERS levels_file.hpp errors.hpp message_text.hpp real_text.hpp precision.hpp precision_names.hpp)
+list(TRANSFORM SPHRRE_LEVELS_HEADERS PREPEND ${PROJECT_SOURCE_DIR}/format/)
 set(SPHRRE_METHOD_HEADERS orders.hpp triangle.hpp noise.hpp richardson.hpp best.hpp gci.hpp lsq.hpp)
 list(TRANSFORM SPHRRE_METHOD_HEADERS PREPEND ${PROJECT_SOURCE_DIR}/rre/)
 install(FILES ${SPHRRE_LEVELS_HEADERS} ${SPHRRE_METHOD_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sphrre)

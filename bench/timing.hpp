@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "cpu_time.hpp"
+#include "format/table_text.hpp"
 
 namespace bench {
 
@@ -94,16 +95,8 @@ private:
 };
 
 // "%.3e" text of a time or ratio.
-inline std::string sci(double x, int digits = 3) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*e", digits - 1, x);
-    return buffer;
-}
+inline std::string sci(double x, int digits = 3) { return levels::scientific_text(x, digits); }
 
-inline std::string fixed(double x, int decimals) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);
-    return buffer;
-}
+inline std::string fixed(double x, int decimals) { return levels::fixed_text(x, decimals); }
 
 }  // namespace bench

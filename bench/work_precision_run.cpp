@@ -9,6 +9,7 @@
 
 #include "atomic_file.hpp"
 #include "errors.hpp"
+#include "format/table_text.hpp"
 #include "names.hpp"
 #include "latex_text.hpp"
 #include "levels_file.hpp"
@@ -143,22 +144,14 @@ const char* precision_label(const std::string& p) {
 
 // 1.2e-4 as a compact table cell: "1.2e-4".
 std::string compact_sci(double x) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.1e", x);
-    const std::string s = buffer;
+    const std::string s = levels::scientific_text(x, 2);
     const auto e = s.find('e');
     const int exponent = std::stoi(s.substr(e + 1));
     return s.substr(0, e) + (exponent == 0 ? std::string() : "e" + std::to_string(exponent));
 }
 
 // $1.2\times10^{-4}$
-std::string latex_sci(double x) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.1e", x);
-    const std::string s = buffer;
-    const auto e = s.find('e');
-    return "$" + s.substr(0, e) + "\\times10^{" + std::to_string(std::stoi(s.substr(e + 1))) + "}$";
-}
+std::string latex_sci(double x) { return "$" + levels::latex_scientific_text(x, 2) + "$"; }
 
 std::string cell_text(const wp::CostCell& c) {
     switch (c.kind) {
@@ -382,11 +375,9 @@ std::optional<WorkPrecisionOptions> parse_work_precision_command_line(const std:
         .require("run");
     if (options.parse(arguments) == cli::Options::Outcome::done) return std::nullopt;
     for (const std::string& run : runs) {
-        const std::size_t equals = run.find('=');
-        if (equals == std::string::npos || equals == 0 || equals + 1 == run.size())
-            throw levels::UsageError("--run '" + run + "': expected LEVELS=TIMING, e.g. --run "
-                                     "data/solver/case1_cubic.txt=data/timing/solver_case1_float128.txt");
-        o.runs.push_back({run.substr(0, equals), run.substr(equals + 1)});
+        const auto [levels_file, timing_file] = cli::parse_binding(
+            "--run", run, "LEVELS=TIMING, e.g. --run data/solver/case1_cubic.txt=data/timing/solver_case1_float128.txt");
+        o.runs.push_back({levels_file, timing_file});
     }
     if (o.points.empty() && o.rre_timing.empty() && o.text.empty() && o.tex.empty())
         throw levels::UsageError("no output asked for: give --points, --rre-timing, --txt or --tex");

@@ -1,5 +1,6 @@
 #include "options.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <functional>
 #include <iostream>
@@ -48,6 +49,27 @@ long parse_integer(const std::string& what, const std::string& text, long min, l
         throw levels::UsageError(what + " " + text + ": must be between " + std::to_string(min) + " and " +
                                  std::to_string(max));
     return value;
+}
+
+std::pair<long, long> parse_range(const std::string& option, const std::string& text) {
+    const std::size_t colon = text.find(':');
+    const auto whole = [&](std::size_t first, std::size_t last, long& value) {
+        if (first == last || !std::isdigit(static_cast<unsigned char>(text[first]))) return false;
+        const auto [end, error] = std::from_chars(text.data() + first, text.data() + last, value);
+        return error == std::errc() && end == text.data() + last;
+    };
+    long a = 0, b = 0;
+    if (colon == std::string::npos || !whole(0, colon, a) || !whole(colon + 1, text.size(), b))
+        throw levels::UsageError(option + " '" + text + "': expected A:B with whole numbers, e.g. 3:16");
+    return {a, b};
+}
+
+std::pair<std::string, std::string> parse_binding(const std::string& option, const std::string& text,
+                                                  const std::string& form) {
+    const std::size_t equals = text.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == text.size())
+        throw levels::UsageError(option + " '" + text + "': expected " + form);
+    return {text.substr(0, equals), text.substr(equals + 1)};
 }
 
 Options::Options(std::string program, std::string usage, std::string about) : state_(std::make_unique<State>()) {

@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cli {
@@ -64,5 +65,14 @@ private:
 
 // A whole decimal number in [min, max], end-checked; UsageError naming `what` otherwise.
 long parse_integer(const std::string& what, const std::string& text, long min, long max);
+
+// The values of structured options, end-checked, each a UsageError naming `option` and the text
+// otherwise. The caller checks what the numbers or names mean.
+//   "A:B", two whole decimal numbers without a sign (a range of levels, "3:16")
+std::pair<long, long> parse_range(const std::string& option, const std::string& text);
+//   "KEY=FILE", both parts non-empty, split at the first '='. `form` names the parts for the
+//   message, with an example: "LABEL=FILE, e.g. a=x.txt".
+std::pair<std::string, std::string> parse_binding(const std::string& option, const std::string& text,
+                                                  const std::string& form);
 
 }  // namespace cli

@@ -7,7 +7,7 @@ target_compile_options(crosscheck PRIVATE -ffp-contract=off ${SPH_TOOL_OPTIMIZAT
 
 if(SPH_TESTS)
   add_executable(crosscheck_tests test_sph_double.cpp sph_double.cpp)
-  target_include_directories(crosscheck_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(crosscheck_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
   target_link_libraries(crosscheck_tests PRIVATE GSL::gsl test_main)
   target_compile_options(crosscheck_tests PRIVATE -ffp-contract=off)
   catch_discover_tests(crosscheck_tests)

@@ -28,6 +28,7 @@
 
 #include "atomic_file.hpp"
 #include "errors.hpp"
+#include "format/table_text.hpp"
 #include "levels_file.hpp"
 #include "options.hpp"
 #include "precision.hpp"
@@ -65,16 +66,8 @@ struct Row {
 };
 
 // 3 significant digits, e.g. "3.21e-14"; the table must be byte-for-byte reproducible.
-std::string sci3(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.2e", value);
-    return buffer;
-}
-std::string tol_text(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.0e", value);
-    return buffer;
-}
+std::string sci3(double value) { return levels::scientific_text(value, 3); }
+std::string tol_text(double value) { return levels::scientific_text(value, 1); }
 
 struct Options {
     std::string solver, rre, work, txt, tex;
@@ -87,9 +80,7 @@ struct Options {
 };
 
 Case parse_case(const std::string& text) {
-    if (text == "I") return Case::I;
-    if (text == "II") return Case::II;
-    if (text == "III") return Case::III;
+    if (const auto c = sph::parse_heat_case(text)) return *c;
     throw levels::UsageError("unknown case '" + text + "' (use I, II or III)");
 }
 
@@ -139,7 +130,7 @@ std::optional<Options> parse_options(const std::vector<std::string>& arguments) 
             throw levels::UsageError("--levels-file '" + spec + "': expected CASE:KERNEL:PATH");
         const Case c = parse_case(spec.substr(0, first));
         const Kernel k = parse_kernel(spec.substr(first + 1, second - first - 1));
-        o.levels_files[crosscheck::case_name(c)] = {k, spec.substr(second + 1)};
+        o.levels_files[sph::heat_case_name(c)] = {k, spec.substr(second + 1)};
     }
     if (o.field_min > o.field_max) throw levels::UsageError("--field-min must not exceed --field-max");
     if (o.steady_max < o.field_max || o.unsteady_max < o.field_max)
@@ -176,16 +167,16 @@ struct CaseResults {
 };
 
 void check_case(const Options& o, Case c, Kernel k, CaseResults& res) {
-    const std::string tag = std::string("case-") + crosscheck::case_name(c) + "-" + crosscheck::kernel_name(k);
+    const std::string tag = std::string("case-") + sph::heat_case_name(c) + "-" + crosscheck::kernel_name(k);
     const int last = c == Case::III ? o.unsteady_max : o.steady_max;
 
     std::string levels_path;
-    const auto given = o.levels_files.find(crosscheck::case_name(c));
+    const auto given = o.levels_files.find(sph::heat_case_name(c));
     if (given != o.levels_files.end()) {
         levels_path = given->second.second;
     } else {
         levels_path = o.work + "/" + tag + ".levels";
-        crosscheck::run_program({o.solver, "--case", crosscheck::case_name(c), "--kernel", crosscheck::kernel_name(k),
+        crosscheck::run_program({o.solver, "--case", sph::heat_case_name(c), "--kernel", crosscheck::kernel_name(k),
                                  "--levels", std::to_string(o.field_min) + ":" + std::to_string(last),
                                  "--precision", "float128", "-o", levels_path},
                                 o.work + "/" + tag + ".levels.stderr");
@@ -198,7 +189,7 @@ void check_case(const Options& o, Case c, Kernel k, CaseResults& res) {
     for (int g = o.field_min; g <= o.field_max; ++g) {
         const long n = 1L << g;
         const std::string field_path = o.work + "/" + tag + "-field-" + std::to_string(g) + ".txt";
-        crosscheck::run_program({o.solver, "--case", crosscheck::case_name(c), "--kernel", crosscheck::kernel_name(k),
+        crosscheck::run_program({o.solver, "--case", sph::heat_case_name(c), "--kernel", crosscheck::kernel_name(k),
                                  "--levels", std::to_string(g) + ":" + std::to_string(g), "--field",
                                  "--precision", "float128", "-o", field_path},
                                 field_path + ".stderr");
@@ -387,10 +378,10 @@ int run(const Options& o) {
     std::vector<Row> trap_rows, analytic_rows, error_rows;
     for (Case c : {Case::I, Case::II, Case::III}) {
         CaseResults res;
-        const auto given = o.levels_files.find(crosscheck::case_name(c));
+        const auto given = o.levels_files.find(sph::heat_case_name(c));
         const Kernel kernel = given != o.levels_files.end() ? given->second.first : Kernel::cubic;
         check_case(o, c, kernel, res);
-        const std::string label = crosscheck::case_name(c);
+        const std::string label = sph::heat_case_name(c);
         const std::string field_levels =
             levels_range(1 << o.field_min, 1 << o.field_max) + ", " + crosscheck::kernel_name(kernel);
         const std::string solve = o.plain ? "gsl_linalg_solve_tridiag" : "gsl_linalg_solve_tridiag + refinement";

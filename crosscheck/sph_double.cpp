@@ -14,15 +14,6 @@
 
 namespace crosscheck {
 
-const char* case_name(Case c) {
-    switch (c) {
-        case Case::I: return "I";
-        case Case::II: return "II";
-        case Case::III: return "III";
-    }
-    return "?";
-}
-
 const char* kernel_name(Kernel k) { return k == Kernel::cubic ? "cubic" : "quartic"; }
 
 double kernel_derivative(Kernel kernel, double r, double h) {

@@ -6,12 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "solver/names.hpp"
+
 namespace crosscheck {
 
-enum class Case { I, II, III };
+// The paper's cases, named as everywhere (solver/names.hpp: names only, no numerics).
+using Case = sph::HeatCase;
 enum class Kernel { cubic, quartic };
 
-const char* case_name(Case c);      // "I", "II", "III"
 const char* kernel_name(Kernel k);  // "cubic", "quartic"
 
 // dW/dr of Eq. (20) (cubic, alpha = 2/3) or Eq. (22) (quartic, alpha = 1), d = 1, phi = r/h.

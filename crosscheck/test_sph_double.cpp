@@ -80,7 +80,7 @@ TEST_CASE("crosscheck: the double solves match the closed forms of the discrete 
                 }
                 const double n = np;
                 const double tolerance = refine ? 1e-15 : c == Case::III ? 2 * n * eps : 4 * n * n / (M_PI * M_PI) * eps;
-                INFO("case " << crosscheck::case_name(c) << " N_p = " << np << " refine " << refine << " relative "
+                INFO("case " << sph::heat_case_name(c) << " N_p = " << np << " refine " << refine << " relative "
                               << double(worst / scale) << " tolerance " << tolerance);
                 CHECK(worst / scale < tolerance);
             }

@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "decimal.hpp"
+#include "format/decimal.hpp"
 #include "precision.hpp"
 
 namespace levels {

@@ -12,7 +12,8 @@
 #include <unistd.h>
 #include <unordered_set>
 
-#include "decimal.hpp"
+#include "format/decimal.hpp"
+#include "format/table_text.hpp"
 
 namespace levels {
 
@@ -497,24 +498,7 @@ bool has_control(std::string_view text) {
 
 std::string one_line_text(const std::string& text) { return has_control(text) ? without_line_breaks(text) : text; }
 
-bool needs_quotes(const std::string& cell) {
-    return cell.empty() || cell.front() == '#' ||
-           std::any_of(cell.begin(), cell.end(), [](char c) { return is_blank_char(c) || c == '"' || c == '\''; });
-}
-
-std::string quoted_cell(const std::string& cell, char quote) {
-    std::string out(1, quote);
-    for (char c : cell) {
-        if (c == quote) out += quote;
-        out += c;
-    }
-    return out + quote;
-}
-
-std::string text_cell(const std::string& raw) {
-    const std::string cell = one_line_text(raw);
-    return needs_quotes(cell) ? quoted_cell(cell, '"') : cell;
-}
+std::string text_cell(const std::string& raw) { return table_cell(one_line_text(raw)); }
 
 std::string csv_cell(const std::string& raw) {
     const std::string cell = one_line_text(raw);
@@ -522,7 +506,7 @@ std::string csv_cell(const std::string& raw) {
                        std::none_of(cell.begin(), cell.end(), [](char c) {
                            return c == ',' || c == '"' || c == '\n' || c == '\r' || c == ' ' || c == '\t';
                        });
-    return plain ? cell : quoted_cell(cell, '"');
+    return plain ? cell : quoted(cell, '"');
 }
 
 std::string json_string(const std::string& text) {

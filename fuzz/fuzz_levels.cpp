@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "decimal.hpp"
+#include "format/decimal.hpp"
 #include "exact_precision.hpp"
 #include "levels_file.hpp"
 #include "precision.hpp"

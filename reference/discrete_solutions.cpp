@@ -8,19 +8,8 @@
 namespace reference {
 
 HeatCase parse_case(const std::string& text) {
-    if (text == "I") return HeatCase::I;
-    if (text == "II") return HeatCase::II;
-    if (text == "III") return HeatCase::III;
+    if (const auto which = sph::parse_heat_case(text)) return *which;
     throw levels::UsageError("--case '" + text + "': expected I, II or III");
-}
-
-const char* case_name(HeatCase which) {
-    switch (which) {
-        case HeatCase::I: return "I";
-        case HeatCase::II: return "II";
-        case HeatCase::III: return "III";
-    }
-    return "?";
 }
 
 DiscreteLevel discrete_level(HeatCase which, long Np) {
@@ -82,7 +71,7 @@ DiscreteLevel discrete_level(HeatCase which, long Np) {
 }
 
 std::string canonical_command(HeatCase which, int first, int last) {
-    return std::string("reference --case ") + case_name(which) + " --levels " + std::to_string(first) + ":" +
+    return std::string("reference --case ") + sph::heat_case_name(which) + " --levels " + std::to_string(first) + ":" +
            std::to_string(last);
 }
 
@@ -93,7 +82,7 @@ std::string levels_text(HeatCase which, int first, int last) {
     levels::LevelsWriter writer(canonical_command(which, first, last) + "; type mpfr" +
                                     std::to_string(working_bits) + "; digits " + std::to_string(written_digits),
                                 {"Np", "h", "psi_mid", "psi_mean", "exact_mid", "exact_mean"});
-    writer.comment(std::string("Exact discrete solution of the SPH system of case ") + case_name(which) +
+    writer.comment(std::string("Exact discrete solution of the SPH system of case ") + sph::heat_case_name(which) +
                    " (3-point stencil, h = dx = 1/Np) in closed form, " + std::to_string(working_bits) +
                    "-bit MPFR, " + std::to_string(written_digits) + " significant digits (reference/README.md)");
     for (int g = first; g <= last; ++g) {

@@ -11,14 +11,15 @@
 #include <string>
 
 #include "big_float.hpp"
+#include "solver/names.hpp"
 
 namespace reference {
 
-enum class HeatCase { I, II, III };
+// The paper's cases, named as everywhere (solver/names.hpp).
+using sph::HeatCase;
 
 // "I", "II", "III" -> the case; throws levels::UsageError for anything else.
 HeatCase parse_case(const std::string& text);
-const char* case_name(HeatCase which);
 
 struct DiscreteLevel {
     long Np = 0;          // intervals; h = 1/Np, Np + 1 particles

@@ -25,11 +25,9 @@ int body(const std::vector<std::string>& arguments) {
         .require("levels");
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
     const reference::HeatCase which = reference::parse_case(case_text);
-    const std::size_t colon = levels_text.find(':');
-    if (colon == std::string::npos)
-        throw levels::UsageError("--levels '" + levels_text + "': expected A:B with integers, e.g. 3:16");
-    const long first = cli::parse_integer("--levels A", levels_text.substr(0, colon), 1, 20);
-    const long last = cli::parse_integer("--levels B", levels_text.substr(colon + 1), 1, 20);
+    const auto [first, last] = cli::parse_range("--levels", levels_text);
+    if (first < 1 || last > 20 || first > last)
+        throw levels::UsageError("--levels " + levels_text + ": expected 1 <= A <= B <= 20");
     levels::write_file_atomically(output, reference::levels_text(which, static_cast<int>(first), static_cast<int>(last)));
     return levels::exit_ok;
 }

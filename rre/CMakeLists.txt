@@ -29,7 +29,8 @@ if(SPH_TESTS)
     tests/test_program.cpp
     tests/test_best_gci.cpp
     tests/test_spacing.cpp
-    tests/test_lsq.cpp)
+    tests/test_lsq.cpp
+    tests/test_orders.cpp)
   target_include_directories(rre_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(rre_tests PRIVATE rre_core program_harness test_main)
   catch_discover_tests(rre_tests)

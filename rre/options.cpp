@@ -140,12 +140,9 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
         options.vars_given = true;
     }
     if (orders) {
-        if (*orders == "known")
-            options.orders = Orders::known;
-        else if (*orders == "apparent")
-            options.orders = Orders::apparent;
-        else
-            throw UsageError("--orders " + *orders + ": expected known or apparent");
+        const std::optional<Orders> parsed = parse_orders(*orders);
+        if (!parsed) throw UsageError("--orders " + *orders + ": expected known or apparent");
+        options.orders = *parsed;
     }
     if (p0) options.p0 = *p0;
     if (dp) options.dp = *dp;
@@ -204,7 +201,7 @@ std::string command_text(const Options& options) {
     if (options.mode != Mode::table) text += std::string(" ") + mode_option(options.mode);
     for (const auto& var : options.vars) text += " --var " + var;
     if (options.mode == Mode::table || options.mode == Mode::best) {
-        text += std::string(" --orders ") + (options.orders == Orders::known ? "known" : "apparent");
+        text += std::string(" --orders ") + orders_name(options.orders);
         text += " --p0 " + options.p0 + " --dp " + options.dp;
     }
     for (const auto& value : options.exact_values) text += " --exact " + value;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "format/table_text.hpp"
 #include "levels_file.hpp"
 #include "richardson.hpp"
 #include "rre_app.hpp"
@@ -68,9 +69,7 @@ std::string number_text(const Real& value) {
 // A short number for comment lines (six significant digits).
 template <class Real>
 std::string short_text(const Real& value) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.5Le", static_cast<long double>(value));
-    return buffer;
+    return levels::scientific_text(static_cast<long double>(value), 6);
 }
 
 inline levels::TableFormat table_format(OutputFormat format) {
@@ -172,7 +171,7 @@ Prepared<Real> prepare(const Options& options, const levels::LevelsTable& table)
                                          std::to_string(levels_count) + " (add levels)");
         return prepared;
     }
-    const char* mode_name = options.orders == Orders::known ? "known" : "apparent";
+    const char* mode_name = orders_name(options.orders);
     if (options.max_m) {
         const int needed = levels_needed(*options.max_m, options.orders);
         if (levels_count < needed)

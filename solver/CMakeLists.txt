@@ -46,7 +46,8 @@ if(SPH_TESTS)
     tests/test_heat_cases.cpp
     tests/test_closed_forms.cpp
     tests/test_levels_run.cpp
-    tests/test_command_line.cpp)
+    tests/test_command_line.cpp
+    tests/test_names.cpp)
   target_include_directories(solver_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(solver_tests PRIVATE sph_kernel_identity sph_solver test_main)
   catch_discover_tests(solver_tests)

@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <tuple>
@@ -23,19 +24,11 @@ const char* about =
     "(columns Np h psi_mid psi_mean exact_mid exact_mean; see docs/levels-format.md). With --timing,\n"
     "the CPU time of every level goes to a file of its own; the levels file stays the same.";
 
-// "A:B" -> (A, B); both plain decimal integers, nothing else.
+// "A:B" -> (A, B); check_run_options judges the range. A level beyond any int is out of range too.
 std::pair<int, int> parse_levels(const std::string& text) {
-    const std::string hint = "--levels '" + text + "': expected A:B with integers, e.g. 3:16";
-    const std::size_t colon = text.find(':');
-    if (colon == std::string::npos) throw levels::UsageError(hint);
-    auto parse_int = [&](const char* first, const char* last) {
-        int value = 0;
-        const auto [end, error] = std::from_chars(first, last, value);
-        if (first == last || error != std::errc() || end != last) throw levels::UsageError(hint);
-        return value;
-    };
-    const char* begin = text.data();
-    return {parse_int(begin, begin + colon), parse_int(begin + colon + 1, begin + text.size())};
+    const auto [first, last] = cli::parse_range("--levels", text);
+    const auto level = [](long value) { return static_cast<int>(std::min<long>(value, max_steady_level + 1)); };
+    return {level(first), level(last)};
 }
 
 // A whole decimal number, nothing else (no sign, no spaces).

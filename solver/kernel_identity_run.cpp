@@ -16,17 +16,9 @@ namespace {
 std::pair<int, int> parse_range(const std::string& option, const std::string& text, int cap) {
     const std::string hint = option + " '" + text + "': expected A:B with 1 <= A <= B <= " + std::to_string(cap) +
                              ", e.g. 3:" + std::to_string(cap);
-    const std::size_t colon = text.find(':');
-    if (colon == std::string::npos) throw levels::UsageError(hint);
-    int first = 0, last = 0;
-    const char* begin = text.data();
-    const char* end = begin + text.size();
-    const auto a = std::from_chars(begin, begin + colon, first);
-    const auto b = std::from_chars(begin + colon + 1, end, last);
-    if (colon == 0 || a.ec != std::errc() || a.ptr != begin + colon || b.ec != std::errc() || b.ptr != end ||
-        first < 1 || last < first || last > cap)
-        throw levels::UsageError(hint);
-    return {first, last};
+    const auto [first, last] = cli::parse_range(option, text);
+    if (first < 1 || last < first || last > cap) throw levels::UsageError(hint);
+    return {static_cast<int>(first), static_cast<int>(last)};
 }
 
 template <class Real>

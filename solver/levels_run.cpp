@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "format/decimal.hpp"
 #include "real_text.hpp"
 
 namespace sph {
@@ -17,51 +18,8 @@ using levels_run_detail::smoothing_ratio_active;
 
 namespace {
 
-// A decimal number held exactly: value = (-1)^negative * digits * 10^exponent, `digits` without
-// leading or trailing zeros ("0" with exponent 0 for zero). Nothing when the text is not a number
-// in the levels-file syntax (levels::scan_number) or its exponent is absurd.
-struct ExactDecimal {
-    bool negative = false;
-    std::string digits;
-    long exponent = 0;
-    bool is_zero() const { return digits == "0"; }
-    // |value| < 1
-    bool below_one() const { return is_zero() || static_cast<long>(digits.size()) + exponent <= 0; }
-};
-
-std::optional<ExactDecimal> exact_decimal(const std::string& text) {
-    if (!levels::scan_number(text).valid) return std::nullopt;
-    ExactDecimal d;
-    std::size_t i = 0;
-    if (text[i] == '+' || text[i] == '-') d.negative = text[i++] == '-';
-    std::string mantissa;
-    long fraction_digits = 0;
-    bool in_fraction = false;
-    for (; i < text.size() && text[i] != 'e' && text[i] != 'E'; ++i) {
-        if (text[i] == '.') {
-            in_fraction = true;
-            continue;
-        }
-        mantissa += text[i];
-        if (in_fraction) ++fraction_digits;
-    }
-    long exponent = 0;
-    if (i < text.size()) {
-        const std::string e = text.substr(i + 1);
-        if (e.size() > 7) return std::nullopt;  // |exponent| beyond 10^6: not a sensible option value
-        exponent = std::stol(e);
-    }
-    const std::size_t first = mantissa.find_first_not_of('0');
-    if (first == std::string::npos) {
-        d.digits = "0";
-        d.negative = false;
-        return d;
-    }
-    const std::size_t last = mantissa.find_last_not_of('0');
-    d.digits = mantissa.substr(first, last - first + 1);
-    d.exponent = exponent - fraction_digits + static_cast<long>(mantissa.size() - 1 - last);
-    return d;
-}
+// |value| < 1
+bool below_one(const levels::Decimal& d) { return d.zero || d.exponent < 0; }
 
 std::string levels_text_of(const RunOptions& options) {
     return std::to_string(options.first_level) + ":" + std::to_string(options.last_level);
@@ -71,27 +29,28 @@ std::string levels_text_of(const RunOptions& options) {
 }  // namespace
 
 bool decimal_is_one(const std::string& text) {
-    const auto d = exact_decimal(text);
-    return d && !d->negative && d->digits == "1" && d->exponent == 0;
+    return levels::compare_decimal(text, "1") == 0;
 }
 
 bool decimal_is_zero(const std::string& text) {
-    const auto d = exact_decimal(text);
-    return d && d->is_zero();
+    return levels::compare_decimal(text, "0") == 0;
 }
 
 std::size_t parse_time_step(const std::string& text) {
     const std::string what = "--dt '" + text + "': ";
-    const auto d = exact_decimal(text);
+    const auto d = levels::parse_decimal(text);
     if (!d) throw levels::UsageError(what + "not a number (write a decimal such as 0.001 or 1e-3)");
-    if (d->negative || d->is_zero()) throw levels::UsageError(what + "the time step must be positive");
-    // 1 / (digits 10^exponent) = 10^-exponent / digits must be a whole number N_t.
+    if (d->negative || d->zero) throw levels::UsageError(what + "the time step must be positive");
+    // dt = digits 10^scale with `digits` a whole number without trailing zeros; then
+    // 1 / dt = 10^-scale / digits must be a whole number N_t.
+    const std::string whole = d->digits.substr(0, d->digits.find_last_not_of('0') + 1);
+    const long scale = d->exponent - static_cast<long>(whole.size()) + 1;
     const std::string hint = "1/dt must be a whole number of steps to t = 1 (e.g. --dt 0.001 or 0.0009765625)";
-    if (d->exponent > 0 || (d->exponent == 0 && d->digits != "1") || d->digits.size() > 19 || -d->exponent > 38)
+    if (scale > 0 || (scale == 0 && whole != "1") || whole.size() > 19 || -scale > 38)
         throw levels::UsageError(what + hint);
-    const unsigned long long digits = std::stoull(d->digits);
+    const unsigned long long digits = std::stoull(whole);
     unsigned __int128 power = 1;
-    for (long k = 0; k < -d->exponent; ++k) power *= 10;
+    for (long k = 0; k < -scale; ++k) power *= 10;
     if (power % digits != 0) throw levels::UsageError(what + hint);
     const unsigned __int128 steps = power / digits;
     if (steps > max_time_steps)
@@ -134,9 +93,9 @@ void check_run_options(const RunOptions& options) {
 
     if (!options.smoothing_ratio.empty()) {
         const std::string what = "--smoothing-ratio '" + options.smoothing_ratio + "': ";
-        const auto d = exact_decimal(options.smoothing_ratio);
+        const auto d = levels::parse_decimal(options.smoothing_ratio);
         if (!d) throw levels::UsageError(what + "not a number (write a decimal such as 1.5)");
-        if (d->negative || d->is_zero()) throw levels::UsageError(what + "k = h/dx must be positive");
+        if (d->negative || d->zero) throw levels::UsageError(what + "k = h/dx must be positive");
         double k = 0;
         const int support = kernel_support(options.kernel);
         // The band holds about 2 R K + 1 diagonals: R K <= 256 keeps it within memory at every level.
@@ -154,9 +113,9 @@ void check_run_options(const RunOptions& options) {
     }
     if (!options.jitter.empty()) {
         const std::string what = "--jitter '" + options.jitter + "': ";
-        const auto d = exact_decimal(options.jitter);
+        const auto d = levels::parse_decimal(options.jitter);
         if (!d) throw levels::UsageError(what + "not a number (write a decimal such as 0.2)");
-        if (d->negative || !d->below_one())
+        if (d->negative || !below_one(*d))
             throw levels::UsageError(what + "the amplitude A (in units of dx) must be in [0, 1), so that particles keep their order");
     }
     if (options.seed_given && options.jitter.empty())

@@ -8,6 +8,7 @@
 
 #include "cpu_time.hpp"
 #include "errors.hpp"
+#include "format/table_text.hpp"
 #include "heat_solver.hpp"
 #include "level_timing.hpp"
 #include "levels_file.hpp"
@@ -49,11 +50,7 @@ LevelSetup<Real> level_setup(const RunOptions& options) {
     return setup;
 }
 
-inline std::string seconds_text(double seconds) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4e", seconds);
-    return text;
-}
+inline std::string seconds_text(double seconds) { return levels::scientific_text(seconds, 5); }
 
 // The progress weight of a level (progress.hpp): its work up to a constant factor.
 inline double level_weight(const RunOptions& options, std::size_t intervals) {

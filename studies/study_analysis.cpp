@@ -6,6 +6,7 @@
 #include <set>
 
 #include "errors.hpp"
+#include "format/table_text.hpp"
 
 namespace studies {
 
@@ -112,9 +113,7 @@ std::string roundoff_verdict(Number ratio, Number close, Number far) {
 std::string number_text(Number x) {
     if (!std::isfinite(x)) return "NA";
     if (x == 0) return "0";
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.6Le", x);
-    return buffer;
+    return levels::scientific_text(x, 7);
 }
 
 std::string number_text(const std::optional<Number>& x) { return x ? number_text(*x) : std::string("NA"); }

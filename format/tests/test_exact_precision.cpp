@@ -4,7 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "decimal.hpp"
 #include "exact_precision.hpp"
 #include "levels_file.hpp"
 #include "precision.hpp"
@@ -19,32 +18,6 @@ levels::LevelsTable parse(const std::string& text) {
 }
 
 }  // namespace
-
-TEST_CASE("compare_decimal orders decimals as written, digit by digit", "[decimal]") {
-    using levels::compare_decimal;
-    // Equal values written differently (derivation: the same rational number).
-    CHECK(compare_decimal("1.5", "1.50e0") == 0);
-    CHECK(compare_decimal("0.00123", "1.23e-3") == 0);
-    CHECK(compare_decimal("-0", "0.000e5") == 0);
-    CHECK(compare_decimal("+12", "1.2E+1") == 0);
-    CHECK(compare_decimal(".5", "5.e-1") == 0);
-    // Orders.
-    CHECK(compare_decimal("1", "1.0000000000000000000000000000000000000000000000000000001") == -1);
-    CHECK(compare_decimal("9e399", "1e400") == -1);
-    CHECK(compare_decimal("1e-400", "1e-399") == -1);
-    CHECK(compare_decimal("-2", "-1") == -1);
-    CHECK(compare_decimal("-1", "0") == -1);
-    CHECK(compare_decimal("0", "1e-9999") == -1);
-    CHECK(compare_decimal("2.5e-01", "1.25e-01") == 1);
-    CHECK(compare_decimal("999", "1e3") == -1);
-    // Not numbers.
-    CHECK(!compare_decimal("nan", "1"));
-    CHECK(!compare_decimal("1", "0x1p3"));
-    CHECK(!compare_decimal("1e", "1"));
-    // Exponents beyond 10^15 count as 10^15 (documented: far beyond any type's range).
-    CHECK(compare_decimal("1e99999999999999999999", "1e99999999999999999998") == 0);
-    CHECK(compare_decimal("1e999999999999999", "1e1000000000000000") == -1);
-}
 
 TEST_CASE("holds_exactly agrees with an exact rational reference", "[exact_precision]") {
     // Verdicts for double, long-double, float128, 50, 100 from

@@ -5,38 +5,9 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "format/table_text.hpp"
+
 namespace report {
-
-std::string roman(int case_number) {
-    switch (case_number) {
-        case 1: return "I";
-        case 2: return "II";
-        case 3: return "III";
-    }
-    throw std::invalid_argument("case number " + std::to_string(case_number) + " is not 1, 2 or 3");
-}
-
-int case_number(const std::string& roman_numeral) {
-    if (roman_numeral == "I") return 1;
-    if (roman_numeral == "II") return 2;
-    if (roman_numeral == "III") return 3;
-    return 0;
-}
-
-namespace {
-
-bool needs_quotes(const std::string& cell) {
-    return cell.empty() || cell.find_first_of(" \t\"") != std::string::npos;
-}
-
-std::string quoted_cell(const std::string& cell) {
-    if (!needs_quotes(cell)) return cell;
-    std::string out = "\"";
-    for (const char c : cell) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return out + "\"";
-}
-
-}  // namespace
 
 TextTable::TextTable(std::string provenance, std::vector<std::string> columns)
     : provenance_(std::move(provenance)), columns_(std::move(columns)) {}
@@ -54,7 +25,7 @@ void TextTable::row(std::vector<std::string> cells) {
     for (auto& cell : cells) {
         if (cell.find_first_of("#\n\r") != std::string::npos)
             throw std::logic_error("TextTable: a cell may not hold '#' or a line break: " + cell);
-        cell = quoted_cell(cell);
+        cell = levels::table_cell(cell);
     }
     rows_.push_back(std::move(cells));
 }
@@ -114,15 +85,6 @@ std::string order_text(long double order) {
     return buffer;
 }
 
-std::string fixed_text(long double value, int decimals) {
-    if (!std::isfinite(value)) return "NA";
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*Lf", decimals, value);
-    std::string s = buffer;
-    if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s = s.substr(1);  // no "-0.00"
-    return s;
-}
-
 std::string latex_scientific(const Decimal& d, std::size_t n, bool round) {
     if (d.zero) return "\\ensuremath{0}";
     if (n == 0) n = 1;
@@ -135,15 +97,10 @@ std::string latex_scientific(const Decimal& d, std::size_t n, bool round) {
 
 std::string factor_text(long double factor) {
     if (!std::isfinite(factor)) return "NA";
-    char buffer[64];
     const long double magnitude = std::fabs(factor);
-    if (magnitude >= 0.1L && magnitude < 10)
-        std::snprintf(buffer, sizeof buffer, "%.3Lf", factor);
-    else if (magnitude >= 10 && magnitude < 1000)
-        std::snprintf(buffer, sizeof buffer, "%.0Lf", factor);
-    else
-        std::snprintf(buffer, sizeof buffer, "%.1Le", factor);
-    return buffer;
+    if (magnitude >= 0.1L && magnitude < 10) return fixed_text(factor, 3);
+    if (magnitude >= 10 && magnitude < 1000) return fixed_text(factor, 0);
+    return scientific_text(factor, 2);
 }
 
 }  // namespace report

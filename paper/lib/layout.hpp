@@ -1,28 +1,26 @@
-// How the report's generated files look: case names, the text twin of a table, the booktabs float,
+// How the report's generated files look: the text twin of a table, the booktabs float,
 // and the number formats the text and tables print.
 //
 // A text twin is a table file of the project's convention (format/levels_file.hpp): comment lines
 // ("# ", provenance first), then one plain header line of column names, then the rows. Cells are
-// aligned in columns for a readable diff; a cell with a blank or a double quote is written
-// double-quoted ("" inside stands for one quote), so that pandas
-// read_csv(path, sep=r"\s+", comment="#"), R read.table(header = TRUE) and levels::read_levels
-// all read it in one call with one token per cell. A cell must not contain '#', which those
+// aligned in columns for a readable diff and quoted by the one rule of format/table_text.hpp, so
+// that pandas read_csv(path, sep=r"\s+", comment="#"), R read.table(header = TRUE) and
+// levels::read_levels all read it in one call with one token per cell. A cell must not contain '#', which those
 // readers take for the start of a comment.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
+#include "format/table_text.hpp"
 #include "latex_text.hpp"
 
 namespace report {
 
-using levels::latex_escape;  // format/latex_text.hpp
-
-// "I", "II", "III" for case 1, 2, 3 (std::invalid_argument otherwise), and back (0 if unknown).
-std::string roman(int case_number);
-int case_number(const std::string& roman_numeral);
+using levels::latex_escape;     // format/latex_text.hpp
+using levels::fixed_text;       // format/table_text.hpp
+using levels::scientific_text;  // format/table_text.hpp
 
 class TextTable {
 public:
@@ -53,8 +51,6 @@ std::string latex_table(const std::vector<std::string>& comments, const std::str
 
 // An order such as 2, 10 or 2.5: a whole number without a point, else up to 6 digits.
 std::string order_text(long double order);
-// A value with `decimals` digits after the point, rounded ("16.35"); "NA" for a non-finite value.
-std::string fixed_text(long double value, int decimals);
 // LaTeX for a number: \ensuremath{d.dd\times10^{e}} with n significant digits, cut or rounded.
 std::string latex_scientific(const Decimal& d, std::size_t n, bool round);
 // A factor such as paper/exact: three decimals between 0.1 and 10 ("1.002", "0.106"), whole

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "order_criterion.hpp"
 #include "verdict.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "errors.hpp"
 #include "table_io.hpp"
 

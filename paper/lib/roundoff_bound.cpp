@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "errors.hpp"
 
 namespace report {

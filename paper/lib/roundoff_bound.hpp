@@ -27,6 +27,7 @@
 #include <utility>
 #include <vector>
 
+#include "rre/orders.hpp"
 #include "rre_output.hpp"
 #include "table_io.hpp"
 
@@ -45,7 +46,7 @@ Number analytical_bound(Number psi);
 // levels::InputError when a level of `ours` is missing from `exact`.
 std::map<long, Number> level_departures(const Table& ours, const Table& exact, const std::string& column);
 
-enum class Orders { known, apparent };
+using rre::Orders;
 
 struct CellBound {
     Number value = 0;               // bound on |V_ours - V_exact|; infinity: unbounded

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "errors.hpp"
 
 namespace report {

@@ -2,7 +2,7 @@
 // report tools and the failure studies: one row per (level Np, extrapolation m).
 //
 // Numbers are read twice: as text (the exact digits, for digit comparisons and exact decimal
-// differences, decimal.hpp) and as long double (orders, error moduli down to 1e-4900 and their
+// differences, format/decimal.hpp) and as long double (orders, error moduli down to 1e-4900 and their
 // ratios). Nothing here extrapolates: long double is enough for reading what rre computed.
 #pragma once
 
@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "table_io.hpp"
 
 namespace report {

@@ -51,7 +51,6 @@ Table parse_table(const std::string& text, const std::string& name) {
     return table_of(levels::read_levels(in, name));
 }
 
-bool is_number_syntax(std::string_view token) { return levels::scan_number(token).valid; }
 
 void write_output(const std::string& path, const std::string& text) { levels::write_file_atomically(path, text); }
 

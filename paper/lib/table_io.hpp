@@ -1,5 +1,5 @@
 // The report tools' one contact with the levels-file library (format/levels_file.hpp): reading a
-// table, and the number syntax. Only table_io.cpp includes the format headers, which pull in
+// table. Only table_io.cpp includes the format headers, which pull in
 // Boost.Multiprecision; every other file of the report sees these light declarations.
 #pragma once
 
@@ -39,9 +39,6 @@ Table read_table(const std::string& path);
 Table parse_table(const std::string& text, const std::string& name);
 // The same from a table the levels-file library has read (in-process rre runs in tests).
 Table table_of(const levels::LevelsTable& table);
-
-// The decimal syntax of the levels format (levels::scan_number): [+-] digits [. digits] [e [+-] digits].
-bool is_number_syntax(std::string_view token);
 
 // Writes `text` to `path` whole or not at all (levels::write_file_atomically); "-" is stdout.
 void write_output(const std::string& path, const std::string& text);

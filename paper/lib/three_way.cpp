@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "errors.hpp"
 #include "options.hpp"
+#include "rre/orders.hpp"
+#include "solver/names.hpp"
 
 namespace report {
 
@@ -20,8 +22,7 @@ TriangleKey parse_key(const std::string& text, const std::string& option) {
         key.var = text.substr(a + 1, b - a - 1);
         key.orders = text.substr(b + 1);
     }
-    if ((key.case_ != "I" && key.case_ != "II" && key.case_ != "III") || (key.var != "mid" && key.var != "mean") ||
-        (key.orders != "known" && key.orders != "apparent"))
+    if (!sph::parse_heat_case(key.case_) || (key.var != "mid" && key.var != "mean") || !rre::parse_orders(key.orders))
         throw levels::UsageError(option + " '" + text + "': the key must be CASE:VAR:ORDERS, e.g. I:mid:known");
     return key;
 }
@@ -29,16 +30,13 @@ TriangleKey parse_key(const std::string& text, const std::string& option) {
 void bind_files(const std::vector<std::string>& given, const std::string& option, bool triangle,
           std::map<std::string, std::string>& files) {
     for (const std::string& item : given) {
-        const std::size_t equals = item.find('=');
-        if (equals == std::string::npos || equals + 1 == item.size())
-            throw levels::UsageError(option + " '" + item + "': expected KEY=FILE, e.g. " +
-                                     (triangle ? "I:mid:known=data/rre/case1_cubic_mid_known.txt"
-                                               : "I=data/solver/case1_cubic.txt"));
-        std::string key = item.substr(0, equals);
+        auto [key, file] = cli::parse_binding(option, item,
+                                              triangle ? "KEY=FILE, e.g. I:mid:known=data/rre/case1_cubic_mid_known.txt"
+                                                       : "KEY=FILE, e.g. I=data/solver/case1_cubic.txt");
         if (triangle) key = parse_key(key, option).text();
-        else if (key != "I" && key != "II" && key != "III")
+        else if (!sph::parse_heat_case(key))
             throw levels::UsageError(option + " '" + item + "': the key must be I, II or III");
-        if (!files.emplace(key, item.substr(equals + 1)).second)
+        if (!files.emplace(key, file).second)
             throw levels::UsageError(option + " " + key + " is given twice");
     }
 }
@@ -112,7 +110,7 @@ const RoundoffBound& ThreeWayInputs::bound(const TriangleKey& key) const {
         const auto departures = level_departures(levels(key.case_), exact_levels(key.case_), column);
         const Table& exact = exact_levels(key.case_);
         const Number psi = to_long_double(decimal_or_throw(exact.cell(0, "exact_" + key.var), exact.source));
-        slot = std::make_unique<RoundoffBound>(this->exact(key), key.orders == "apparent" ? Orders::apparent : Orders::known,
+        slot = std::make_unique<RoundoffBound>(this->exact(key), *rre::parse_orders(key.orders),
                                                departures, analytical_bound(psi));
     }
     return *slot;

@@ -18,6 +18,7 @@
 
 #include "order_criterion.hpp"
 #include "roundoff_bound.hpp"
+#include "rre/orders.hpp"
 #include "rre_output.hpp"
 #include "table_io.hpp"
 
@@ -69,7 +70,9 @@ private:
 
 // The order column a triangle's sets are read from: p_U from the apparent-order RRE, p_E from
 // the known-order RRE.
-inline std::string order_column(const std::string& orders) { return orders == "apparent" ? "p_U" : "p_E"; }
+inline std::string order_column(const std::string& orders) {
+    return rre::parse_orders(orders) == rre::Orders::apparent ? "p_U" : "p_E";
+}
 
 // The three sets of one order column, by the one criterion (order_criterion.hpp):
 //   ours        our binary128 triangle, as measured

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "errors.hpp"
+#include "format/table_text.hpp"
 #include "layout.hpp"
 #include "options.hpp"
 #include "order_criterion.hpp"
@@ -28,10 +29,7 @@ namespace {
 using report::Number;
 
 std::string sci(const std::optional<Number>& x) {
-    if (!x || !std::isfinite(*x)) return "NA";
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.3Le", *x);
-    return buffer;
+    return x ? levels::scientific_text(*x, 4) : "NA";
 }
 
 int body(const std::vector<std::string>& arguments) {

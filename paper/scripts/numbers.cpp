@@ -37,7 +37,7 @@
 #include <string>
 #include <vector>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "errors.hpp"
 #include "layout.hpp"
 #include "options.hpp"
@@ -229,11 +229,8 @@ int body(const std::vector<std::string>& arguments) {
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
     std::string provenance = "numbers --spec " + c.spec + " --paper " + paper_file;
     for (const auto& item : inputs) {
-        const std::size_t equals = item.find('=');
-        if (equals == std::string::npos || equals == 0 || equals + 1 == item.size())
-            throw UsageError("--input '" + item + "': expected NAME=FILE");
-        if (!c.files.emplace(item.substr(0, equals), item.substr(equals + 1)).second)
-            throw UsageError("--input " + item.substr(0, equals) + " is given twice");
+        const auto [name, file] = cli::parse_binding("--input", item, "NAME=FILE");
+        if (!c.files.emplace(name, file).second) throw UsageError("--input " + name + " is given twice");
         provenance += " --input " + item;
     }
     if (!template_file.empty()) provenance += " --template " + template_file;

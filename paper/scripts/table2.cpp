@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "errors.hpp"
 #include "layout.hpp"
 #include "levels_file.hpp"

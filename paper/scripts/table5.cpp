@@ -16,8 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "errors.hpp"
+#include "format/table_text.hpp"
 #include "layout.hpp"
 #include "options.hpp"
 #include "program.hpp"
@@ -49,10 +50,7 @@ std::string sci(const std::string& text, std::size_t digits) {
     return report::scientific_rounded(report::decimal_or_throw(text, "Table 5"), digits);
 }
 std::string sci(Number x, std::size_t digits) {
-    if (!std::isfinite(x)) return "NA";
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*Le", static_cast<int>(digits) - 1, x);
-    return report::upper_exponent(buffer);
+    return report::upper_exponent(levels::scientific_text(x, static_cast<int>(digits)));
 }
 
 int body(const std::vector<std::string>& arguments) {

@@ -42,15 +42,6 @@ std::string show(const BigFloat& a, const BigFloat& b) {
     return a.text(40) + " vs " + b.text(40) + " (difference " + (a - b).text(5) + ")";
 }
 
-sph::HeatCase solver_case(HeatCase which) {
-    switch (which) {
-        case HeatCase::I: return sph::HeatCase::I;
-        case HeatCase::II: return sph::HeatCase::II;
-        case HeatCase::III: return sph::HeatCase::III;
-    }
-    return sph::HeatCase::I;
-}
-
 }  // namespace
 
 TEST_CASE("closed forms equal the solver library run in 100 digits", "[reference]") {
@@ -62,7 +53,7 @@ TEST_CASE("closed forms equal the solver library run in 100 digits", "[reference
     const BigFloat tolerance = power_of_two(300);
     for (const HeatCase which : {HeatCase::I, HeatCase::II, HeatCase::III}) {
         sph::RunOptions options;
-        options.which = solver_case(which);
+        options.which = which;
         options.first_level = 3;
         options.last_level = 8;
         options.precision = levels::Precision::digits100;
@@ -73,7 +64,7 @@ TEST_CASE("closed forms equal the solver library run in 100 digits", "[reference
         for (const char* column : {"psi_mid", "psi_mean", "exact_mid", "exact_mean"}) {
             const std::size_t s = solver.column_index(column), c = closed.column_index(column);
             for (std::size_t r = 0; r < solver.rows.size(); ++r) {
-                INFO("case " << reference::case_name(which) << ", Np = " << solver.rows[r][0] << ", " << column);
+                INFO("case " << sph::heat_case_name(which) << ", Np = " << solver.rows[r][0] << ", " << column);
                 REQUIRE(solver.rows[r][0] == closed.rows[r][0]);
                 const BigFloat a = BigFloat::from_text(solver.rows[r][s]);
                 const BigFloat b = BigFloat::from_text(closed.rows[r][c]);

@@ -17,6 +17,7 @@
 
 #include "atomic_file.hpp"
 #include "errors.hpp"
+#include "format/table_text.hpp"
 #include "latex_text.hpp"
 #include "levels_file.hpp"
 #include "options.hpp"
@@ -34,9 +35,7 @@ struct Outcome {
 };
 
 std::string short_text(const real100& x) {
-    char buffer[48];
-    std::snprintf(buffer, sizeof buffer, "%.5Le", static_cast<long double>(x));
-    return buffer;
+    return levels::scientific_text(static_cast<long double>(x), 6);
 }
 
 levels::LevelsTable parse(const std::string& text, const std::string& name) {
@@ -161,9 +160,7 @@ std::string latex_summary(const std::vector<Outcome>& rows, const std::string& p
         }
         if (bounded + abstained + missed == 0) return std::string("\\multicolumn{5}{c}{--}");
         const auto number = [](const real100& x) {
-            char buffer[48];
-            std::snprintf(buffer, sizeof buffer, "%.1Le", static_cast<long double>(x));
-            return "\\num{" + std::string(buffer) + "}";
+            return "\\num{" + levels::scientific_text(static_cast<long double>(x), 2) + "}";
         };
         std::string text = std::to_string(bounded) + " & " + std::to_string(abstained) + " & " + std::to_string(missed);
         if (ratios.empty()) return text + " & -- & --";

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # consumer_test.sh BUILD_DIR CONSUMER_SOURCE: installs the project from BUILD_DIR into a temporary
-# prefix, then configures, builds and runs the consumer project there with find_package(sphrre).
+# prefix, checks that it holds the public headers and none of the internal ones, then configures,
+# builds (every installed header included together, and the program) and runs the consumer project
+# there with find_package(sphrre).
 # The consumer extrapolates v = 1 + h^2 at h = 1/2, 1/4 (1.25, 1.0625) with rre::extrapolate: one
 # order-2 Richardson step, 1.0625 + (1.0625 - 1.25)/3, removes the h^2 term exactly (every term is
 # a binary fraction): the answer is 1, printed with binary128's 36 digits. The cell rests on a
@@ -14,6 +16,9 @@ trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" >"$work/install.log" || { cat "$work/install.log"; exit 1; }
 for f in bin/solver bin/rre include/sphrre/levels_file.hpp include/sphrre/richardson.hpp lib/cmake/sphrre/sphrreConfig.cmake; do
   [ -e "$work/prefix/$f" ] || { echo "FAIL: the install lacks $f"; exit 1; }
+done
+for f in include/sphrre/atomic_file.hpp include/sphrre/decimal.hpp include/sphrre/latex_text.hpp; do
+  [ ! -e "$work/prefix/$f" ] || { echo "FAIL: the install has the internal header $f"; exit 1; }
 done
 "$work/prefix/bin/rre" --version >/dev/null || { echo "FAIL: the installed rre does not run"; exit 1; }
 

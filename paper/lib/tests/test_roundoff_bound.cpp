@@ -11,7 +11,7 @@
 #include <string>
 
 #include "big_float.hpp"
-#include "decimal.hpp"
+#include "report_number.hpp"
 #include "discrete_solutions.hpp"
 #include "levels_file.hpp"
 #include "precision.hpp"
@@ -121,7 +121,7 @@ TEST_CASE("bound: worst-case perturbations of the levels stay within it and reac
         INFO(orders << " orders");
         const report::RreOutput exact = rre_output(levels, orders);
         const report::RreOutput perturbed = rre_output(with_psi_mid(levels, values), orders);
-        const report::RoundoffBound bound(exact, std::string(orders) == "known" ? report::Orders::known : report::Orders::apparent,
+        const report::RoundoffBound bound(exact, *rre::parse_orders(orders),
                                           delta, 0);
         const auto [ratio, within] = worst(perturbed, exact, bound);
         CHECK(within);
@@ -153,7 +153,7 @@ TEST_CASE("bound: levels rounded to binary128, extrapolated in binary128", "[rep
         const report::RreOutput exact = rre_output(levels, orders);
         const report::RreOutput ours = rre_output(rounded, orders);
         REQUIRE(ours.table().provenance().find("type float128") != std::string::npos);
-        const report::RoundoffBound bound(exact, std::string(orders) == "known" ? report::Orders::known : report::Orders::apparent,
+        const report::RoundoffBound bound(exact, *rre::parse_orders(orders),
                                           delta, report::analytical_bound(1));
         CHECK(worst(ours, exact, bound).second);
     }
