@@ -506,7 +506,7 @@ std::string csv_cell(const std::string& raw) {
                        std::none_of(cell.begin(), cell.end(), [](char c) {
                            return c == ',' || c == '"' || c == '\n' || c == '\r' || c == ' ' || c == '\t';
                        });
-    return plain ? cell : quoted(cell, '"');
+    return plain ? cell : quoted_text(cell, '"');
 }
 
 std::string json_string(const std::string& text) {

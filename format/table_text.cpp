@@ -7,7 +7,7 @@
 
 namespace levels {
 
-std::string quoted(const std::string& text, char quote) {
+std::string quoted_text(const std::string& text, char quote) {
     std::string out(1, quote);
     for (const char c : text) {
         if (c == quote) out += quote;
@@ -22,7 +22,7 @@ bool needs_quotes(const std::string& cell) {
            });
 }
 
-std::string table_cell(const std::string& cell) { return needs_quotes(cell) ? quoted(cell, '"') : cell; }
+std::string table_cell(const std::string& cell) { return needs_quotes(cell) ? quoted_text(cell, '"') : cell; }
 
 namespace {
 

@@ -7,8 +7,8 @@
 
 namespace levels {
 
-// `text` between two `quote`s, each quote inside doubled: quoted("a\"b", '"') is "a""b".
-std::string quoted(const std::string& text, char quote);
+// `text` between two `quote`s, each quote inside doubled: quoted_text("a\"b", '"') is "a""b".
+std::string quoted_text(const std::string& text, char quote);
 
 // A cell of a blank-separated table as written: double-quoted when it is empty, starts with '#',
 // or holds a blank, '"' or '\'', so that pandas read_csv(sep=r"\s+", comment="#"), R read.table

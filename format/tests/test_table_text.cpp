@@ -20,7 +20,7 @@ TEST_CASE("table_cell quotes exactly what a blank-separated reader would split o
     CHECK(levels::table_cell("say \"hi\"") == "\"say \"\"hi\"\"\"");
     CHECK(levels::table_cell("paper's") == "\"paper's\"");  // R read.table takes ' for a quote
     CHECK(levels::table_cell("#1") == "\"#1\"");
-    CHECK(levels::quoted("it's", '\'') == "'it''s'");
+    CHECK(levels::quoted_text("it's", '\'') == "'it''s'");
     // Every cell reads back as itself, one token each (levels::read_levels is the reader).
     const std::vector<std::string> cells = {"plain", "a b", "", "x\"y", "tab\there", "it's", "#hash"};
     std::string text = "# quoting\n";
