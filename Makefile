@@ -324,14 +324,19 @@ $(TABLES)/fig15_best_orders.txt: $(BEST_ORDERS) $(call three_way_files,3,$(VARS)
 	$(BEST_ORDERS) $(call three_way_options,3,$(VARS),known) $(call levels_options,3) -o $@
 
 # The reproduction ledger: every number the paper prints, beside ours and the exact-arithmetic
-# value, with a verdict; in text, LaTeX, the report's summary and the Table 1 verdict grid.
-LEDGER_OUTPUTS := $(TABLES)/ledger.txt $(TABLES)/ledger.tex $(TABLES)/ledger_summary.tex $(TABLES)/fig_ledger_table1.txt
+# value, with a verdict; in text, LaTeX, the report's summary and the Table 1 verdict grid; each set's
+# verdict at fixed tolerances; the paper's own p_E from its printed errors.
+LEDGER_OUTPUTS := $(TABLES)/ledger.txt $(TABLES)/ledger.tex $(TABLES)/ledger_summary.tex $(TABLES)/fig_ledger_table1.txt \
+                  $(TABLES)/ledger_sensitivity.txt $(TABLES)/ledger_sensitivity.tex $(TABLES)/paper_orders.txt \
+                  $(TABLES)/paper_orders.tex
 $(LEDGER_OUTPUTS) &: $(LEDGER) paper/paper_values.txt $(call three_way_files,$(CASES),$(VARS),$(ORDERS)) \
                      $(call levels_files,$(CASES))
 	@mkdir -p $(@D)
 	$(LEDGER) --paper paper/paper_values.txt $(call three_way_options,$(CASES),$(VARS),$(ORDERS)) \
 	  $(call levels_options,$(CASES)) --txt $(TABLES)/ledger.txt --tex $(TABLES)/ledger.tex \
-	  --summary $(TABLES)/ledger_summary.tex --grid $(TABLES)/fig_ledger_table1.txt
+	  --summary $(TABLES)/ledger_summary.tex --grid $(TABLES)/fig_ledger_table1.txt \
+	  --sensitivity $(TABLES)/ledger_sensitivity.txt --sensitivity-tex $(TABLES)/ledger_sensitivity.tex \
+	  --paper-orders $(TABLES)/paper_orders.txt --paper-orders-tex $(TABLES)/paper_orders.tex
 
 # The GSL cross-checks (double precision, independent of our numerics): the program exits 1 when a
 # check fails, after writing the table whose FAIL rows say which.

@@ -58,6 +58,7 @@ const Cell* highest_order_obtained(const Triangle& t, Number p0, Number dp) {
     report::OrderCriterion criterion;
     criterion.p0 = p0;
     criterion.dp = dp;
+    criterion.tolerance = Number(1) / 10;  // measured data without an exact reference: the fixed reading
     const auto entries = report::obtained_orders(report::order_samples(t.output, "p_E"), t.max_m(), criterion);
     const report::OrderAtM* last = nullptr;
     for (const auto& e : entries)
@@ -69,6 +70,7 @@ std::optional<Number> highest_order(const Triangle& t, Number p0, Number dp) {
     report::OrderCriterion criterion;
     criterion.p0 = p0;
     criterion.dp = dp;
+    criterion.tolerance = Number(1) / 10;  // measured data without an exact reference: the fixed reading
     const auto orders = report::orders_of(report::obtained_orders(report::order_samples(t.output, "p_E"), t.max_m(), criterion));
     if (orders.empty()) return std::nullopt;
     return orders.back();

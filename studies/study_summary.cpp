@@ -164,7 +164,7 @@ void triangles(const Arguments& a) {
     report::TextTable w(a.provenance, {"key", "value"});
     w.comment("onset: the first cell diagnosed roundoff (by level, then m); floor: the smallest |E| among cells "
               "diagnosed ok; order: the highest order the one criterion obtains from p_E, with the cell that decided it:");
-    for (const auto& line : report::criterion_text(report::OrderCriterion{})) w.comment("  " + line);
+    for (const auto& line : report::criterion_text(report::fixed_tolerance(report::Number(1) / 10))) w.comment("  " + line);
     for (const auto& l : a.triangles) {
         const Triangle& t = l.triangle;
         const std::string& k = l.label;

@@ -7,7 +7,7 @@ add_compile_options(${SPH_TOOL_OPTIMIZATION})
 
 add_library(report_support STATIC
   decimal.cpp layout.cpp table_io.cpp rre_output.cpp paper_values.cpp order_criterion.cpp
-  roundoff_bound.cpp verdict.cpp three_way.cpp ledger_rules.cpp)
+  roundoff_bound.cpp verdict.cpp three_way.cpp ledger_rules.cpp ledger.cpp)
 target_include_directories(report_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(report_support PUBLIC levels_format program_harness)
 

@@ -126,33 +126,63 @@ std::pair<long, Number> ThreeWayInputs::largest_departure(const std::string& cas
     return largest;
 }
 
-std::vector<OrderSample> exact_samples(const RreOutput& exact, const RoundoffBound& bound, const std::string& column,
-                                       long max_Np) {
-    std::vector<OrderSample> samples;
-    for (OrderSample s : order_samples(exact, column)) {
-        if (max_Np > 0 && s.Np > max_Np) continue;
+namespace {
+
+std::vector<OrderSample> up_to(std::vector<OrderSample> samples, long max_Np) {
+    if (max_Np > 0)
+        samples.erase(std::remove_if(samples.begin(), samples.end(), [&](const OrderSample& s) { return s.Np > max_Np; }),
+                      samples.end());
+    return samples;
+}
+
+// Each sample's u: our bound on the order at its cell (infinity where the bound has none).
+void attach_spread(std::vector<OrderSample>& samples, const RoundoffBound& bound, const std::string& column) {
+    for (OrderSample& s : samples) {
         const CellBound* b = bound.at(s.Np, s.m);
         const std::optional<Number> spread = b ? (column == "p_U" ? b->p_U : b->p_E) : std::nullopt;
         s.spread = spread ? *spread : std::numeric_limits<Number>::infinity();
-        samples.push_back(s);
     }
-    return samples;
+}
+
+}  // namespace
+
+std::vector<OrderSample> exact_samples(const RreOutput& exact, const RoundoffBound& bound, const std::string& column,
+                                       long max_Np, const OrderCriterion& criterion) {
+    const std::vector<OrderSample> plain = order_samples(exact, column);
+    std::vector<OrderSample> samples = plain;
+    attach_spread(samples, bound, column);
+    attach_drift(samples, plain, criterion);  // the limit from every reference level
+    return up_to(samples, max_Np);
+}
+
+std::vector<OrderSample> measured_samples(const RreOutput& ours, const RreOutput& exact, const RoundoffBound& bound,
+                                          const std::string& column, long max_Np, const OrderCriterion& criterion) {
+    std::vector<OrderSample> samples = order_samples(ours, column);
+    attach_spread(samples, bound, column);
+    attach_drift(samples, order_samples(exact, column), criterion);
+    return up_to(samples, max_Np);
+}
+
+std::vector<OrderSample> arithmetic_samples(const RreOutput& exact, const std::string& column, long max_Np,
+                                            const OrderCriterion& criterion) {
+    const std::vector<OrderSample> plain = order_samples(exact, column);
+    std::vector<OrderSample> samples = plain;
+    attach_drift(samples, plain, criterion);
+    return up_to(samples, max_Np);
 }
 
 SetComparison compare_sets(const RreOutput& ours, const RreOutput& exact, const RoundoffBound& bound,
                            const std::string& column, const OrderCriterion& criterion, long max_Np) {
-    const auto keep = [max_Np](std::vector<OrderSample> samples) {
-        if (max_Np > 0)
-            samples.erase(std::remove_if(samples.begin(), samples.end(), [&](const OrderSample& s) { return s.Np > max_Np; }),
-                          samples.end());
-        return samples;
-    };
-    const std::vector<OrderSample> ours_samples = keep(order_samples(ours, column));
-    const std::vector<OrderSample> exact_spread = exact_samples(exact, bound, column, max_Np);
-    const std::vector<OrderSample> exact_plain = keep(order_samples(exact, column));
+    const std::vector<OrderSample> ours_samples = measured_samples(ours, exact, bound, column, max_Np, criterion);
+    const std::vector<OrderSample> exact_spread = exact_samples(exact, bound, column, max_Np, criterion);
+    const std::vector<OrderSample> exact_plain = arithmetic_samples(exact, column, max_Np, criterion);
     const int top = std::max(ours.max_m(), exact.max_m());
     SetComparison result;
-    result.ours = obtained_orders(ours_samples, top, criterion);
+    // Ours as measured: under a fixed tolerance without its spread, as the tolerance reading has it.
+    std::vector<OrderSample> ours_read = ours_samples;
+    if (criterion.tolerance)
+        for (OrderSample& s : ours_read) s.spread = 0;
+    result.ours = obtained_orders(ours_read, top, criterion);
     result.guaranteed = obtained_orders(exact_spread, top, criterion, HitRule::guaranteed);
     result.possible = obtained_orders(exact_spread, top, criterion, HitRule::possible);
     result.arithmetic = obtained_orders(exact_plain, top, criterion);

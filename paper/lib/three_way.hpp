@@ -72,7 +72,7 @@ private:
 inline std::string order_column(const std::string& orders) { return orders == "apparent" ? "p_U" : "p_E"; }
 
 // The three sets of one order column, by the one criterion (order_criterion.hpp):
-//   ours        our binary128 triangle, as measured
+//   ours        our binary128 triangle, as measured (u: our bound at the cell)
 //   guaranteed  the exact triangle, a hit counting only when our round-off bound cannot undo it
 //   possible    the exact triangle, a hit counting when our round-off bound can make it
 //   arithmetic  the exact triangle as measured: what exact arithmetic obtains at these levels
@@ -88,9 +88,16 @@ struct SetComparison {
 SetComparison compare_sets(const RreOutput& ours, const RreOutput& exact, const RoundoffBound& bound,
                            const std::string& column, const OrderCriterion& criterion, long max_Np = 0);
 
-// The exact triangle's order samples with the spread our bound allows them.
+// The exact triangle's order samples with the spread our bound allows them (u) and their drift d
+// (order_criterion.hpp; the limit P_m from every reference level, whatever max_Np keeps).
 std::vector<OrderSample> exact_samples(const RreOutput& exact, const RoundoffBound& bound, const std::string& column,
-                                       long max_Np = 0);
+                                       long max_Np = 0, const OrderCriterion& criterion = {});
+// Our triangle's samples: u our bound at the cell, d from the exact triangle.
+std::vector<OrderSample> measured_samples(const RreOutput& ours, const RreOutput& exact, const RoundoffBound& bound,
+                                          const std::string& column, long max_Np = 0, const OrderCriterion& criterion = {});
+// The exact triangle as exact arithmetic: u = 0, d from itself.
+std::vector<OrderSample> arithmetic_samples(const RreOutput& exact, const std::string& column, long max_Np = 0,
+                                            const OrderCriterion& criterion = {});
 
 // The cell with the smallest guaranteed error |E_exact| + b (b: our bound on |E|), a tie going to
 // the coarser level, then the lower m; levels up to max_Np (0: all). Table 5's pick, and the

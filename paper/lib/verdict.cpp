@@ -10,13 +10,15 @@ const char* verdict_name(Verdict verdict) {
         case Verdict::both_roundoff: return "both-roundoff";
         case Verdict::misprint: return "misprint";
         case Verdict::differs: return "differs";
+        case Verdict::pre_asymptotic: return "pre-asymptotic";
     }
     return "?";
 }
 
 const std::vector<Verdict>& all_verdicts() {
     static const std::vector<Verdict> verdicts{Verdict::reproduced,   Verdict::paper_roundoff, Verdict::our_roundoff,
-                                               Verdict::both_roundoff, Verdict::misprint,       Verdict::differs};
+                                               Verdict::both_roundoff, Verdict::misprint,       Verdict::differs,
+                                               Verdict::pre_asymptotic};
     return verdicts;
 }
 
@@ -26,6 +28,7 @@ Verdict decide(const Evidence& e) {
     if (e.paper_agrees && e.ours_agrees) return Verdict::reproduced;
     if (e.paper_agrees) return Verdict::our_roundoff;
     if (!e.paper_possible) return Verdict::differs;
+    if (e.pre_asymptotic) return Verdict::pre_asymptotic;
     if (e.ours_agrees || e.paper_beyond_bound) return Verdict::paper_roundoff;
     return Verdict::both_roundoff;
 }
@@ -35,16 +38,18 @@ std::vector<std::string> decision_table_text() {
         "Verdicts. Each paper number is set beside the exact-arithmetic value of the same quantity (exact) and",
         "ours (binary128). P: the paper's digits equal the exact value under the table's printing rule;",
         "O: ours printed by the same rule equals the exact value printed by it; B: ours lies within our",
-        "derived binary128 bound of the exact value; C: the paper's number is one round-off can produce",
-        "(a number: always; an order set: no longer than the exact set with every possible round-off hit);",
-        "F: the paper departs beyond our bound (no value within the bound of the exact one prints as the",
-        "paper's digits; a set: the paper stops before the exact set's guaranteed end). First that applies:",
+        "derived binary128 bound of the exact value; C: exact arithmetic does not contradict the paper (a",
+        "number: always; an order set: a prefix of the exact-arithmetic set over the same levels); F: the",
+        "paper departs beyond our bound (no value within the bound of the exact one prints as the paper's",
+        "digits; a set: the paper stops before the resolved set's end); A: where the paper and the resolved",
+        "set part, the order rests on pre-asymptotic hits (exact drift d > our bound u). First that applies:",
         "  misprint        the paper contradicts itself (evidence in the reason)",
-        "  differs         not B (ours outside our own bound), or not C (the paper claims what no binary128",
-        "                  computation with our round-off obtains)",
+        "  differs         not B (ours outside our own bound), or not C (exact arithmetic contradicts the paper)",
         "  reproduced      P and O",
         "  our-roundoff    P, not O: ours departs within our bound",
-        "  paper-roundoff  not P, and O or F: the paper departs further than our round-off reaches",
+        "  pre-asymptotic  not P, A: the paper parts from ours where exact arithmetic is still pre-asymptotic",
+        "  paper-roundoff  not P, and O or F: the paper departs from exact by more than our bound; ours is",
+        "                  within our bound",
         "  both-roundoff   not P, not O, not F: both depart, the paper within our bound",
     };
 }
@@ -53,13 +58,16 @@ std::string decision_table_latex() {
     return "Each number the paper prints is set beside the exact-arithmetic value of the same quantity and ours "
            "(binary128). Five facts decide: \\emph{P}, the paper's digits equal the exact value under the table's own "
            "printing rule; \\emph{O}, ours printed by the same rule equals the exact value printed by it; \\emph{B}, "
-           "ours lies within our derived binary128 bound of the exact value; \\emph{C}, the paper's number is one "
-           "round-off can produce (for a number always; for an order set, it is no longer than the exact set with "
-           "every possible round-off hit); \\emph{F}, the paper departs beyond our bound (no value within the bound "
-           "of the exact one prints as the paper's digits; for a set, the paper stops before the exact set's "
-           "guaranteed end). The verdict is the first that applies: \\emph{misprint}, the paper contradicts "
-           "itself; \\emph{differs}, not B or not C; \\emph{reproduced}, P and O; \\emph{our-roundoff}, P and not "
-           "O; \\emph{paper-roundoff}, not P, and O or F; \\emph{both-roundoff}, otherwise.";
+           "ours lies within our derived binary128 bound of the exact value; \\emph{C}, exact arithmetic does not "
+           "contradict the paper (for a number always; for an order set, it is a prefix of the exact-arithmetic set "
+           "over the same levels); \\emph{F}, the paper departs beyond our bound (no value within the bound "
+           "of the exact one prints as the paper's digits; for a set, the paper stops before the resolved set's "
+           "end); \\emph{A}, where the paper and the resolved set part, the order rests on pre-asymptotic hits "
+           "(exact drift larger than our bound). The verdict is the first that applies: \\emph{misprint}, the "
+           "paper contradicts itself; \\emph{differs}, not B or not C; \\emph{reproduced}, P and O; "
+           "\\emph{our-roundoff}, P and not O; \\emph{pre-asymptotic}, not P and A; \\emph{paper-roundoff}, not "
+           "P, and O or F: the paper departs from exact by more than our bound, ours is within our bound; "
+           "\\emph{both-roundoff}, otherwise.";
 }
 
 }  // namespace report

@@ -6,18 +6,22 @@
 //   P  the paper's printed digits equal the exact value under the table's own printing rule
 //   O  ours, printed by the same rule, equals the exact value printed by it
 //   B  ours lies within our derived binary128 bound of the exact value (roundoff_bound.hpp)
-//   C  the paper's number is one round-off can produce: for a number always; for an order set,
-//      the paper's set is no longer than the exact set with every possible round-off hit
+//   C  exact arithmetic does not contradict the paper: for a number always; for an order set,
+//      the paper's set is a prefix of the exact-arithmetic set over the same levels
 //   F  the paper departs beyond our bound: no value within the bound of the exact one prints as
-//      the paper's digits (an order set: the paper stops before the exact set's guaranteed end)
+//      the paper's digits (an order set: the paper stops before the resolved set's end)
+//   A  the departure is pre-asymptotic: where the paper and the resolved set part, the order
+//      rests on hits whose exact-arithmetic drift exceeds our bound (order_criterion.hpp)
 // and the verdict is the first that applies:
 //   misprint        the paper contradicts itself (the evidence is in the reason)
-//   differs         not B: ours is outside our own bound; or not C: the paper claims what no
-//                   binary128 computation with our round-off obtains
+//   differs         not B: ours is outside our own bound; or not C: exact arithmetic
+//                   contradicts the paper
 //   reproduced      P and O
 //   our-roundoff    P, not O: ours departs within our bound
-//   paper-roundoff  not P, and O or F: ours (or a computation as precise) shows the exact value,
-//                   the paper's departs further than our round-off reaches
+//   pre-asymptotic  not P, A: the paper and ours part where exact arithmetic itself is still
+//                   pre-asymptotic, not where round-off acts
+//   paper-roundoff  not P, and O or F: the paper departs from exact by more than our bound; ours
+//                   is within our bound
 //   both-roundoff   not P, not O, not F: both depart, the paper within our bound
 #pragma once
 
@@ -26,7 +30,7 @@
 
 namespace report {
 
-enum class Verdict { reproduced, paper_roundoff, our_roundoff, both_roundoff, misprint, differs };
+enum class Verdict { reproduced, paper_roundoff, our_roundoff, both_roundoff, misprint, differs, pre_asymptotic };
 
 const char* verdict_name(Verdict verdict);  // "reproduced", "paper-roundoff", ...
 const std::vector<Verdict>& all_verdicts();
@@ -37,6 +41,7 @@ struct Evidence {
     bool ours_within_bound = false;    // B
     bool paper_possible = true;        // C
     bool paper_beyond_bound = false;   // F
+    bool pre_asymptotic = false;       // A
     std::string misprint;              // non-empty: the paper contradicts itself, and how
 };
 

@@ -6,7 +6,7 @@
 // The paper's Fig. 15 "selected the most accurate numerical solution ... in each extrapolation"
 // and plots its p_E up to 16 at m = 7. Here each m shows the level that decides the criterion:
 // the hit nearest p_m, or the closest miss; a reader sees the values (12.12, 14.10, 16.35 at
-// N_p = 2048 for psi(1/2)), whether they count (tolerance 0.1) and whether exact arithmetic gives
+// N_p = 2048 for psi(1/2)), whether they count (within the band u + d of the criterion) and whether exact arithmetic gives
 // the same there (then they are the scheme's own pre-asymptotic orders, not round-off).
 //
 //   best_orders --rre III:mid:known=FILE --rre III:mean:known=FILE --exact-rre III:mid:known=FILE
@@ -55,7 +55,7 @@ int body(const std::vector<std::string>& arguments) {
         "Fig. 15 data: case III, known-order RRE, p_E of psi(1/2) (_mid) and psi_mean (_mean) per extrapolation m,",
         "judged against p_m = p0 + m dp (Eq. 34) at every m. Np: the level deciding the criterion at m (the hit",
         "nearest p_m, or the closest miss); p_E: ours there; p_E_exact: the exact-arithmetic p_E there; obtained:",
-        "yes when ours is within the tolerance of p_m; resolved: yes when the exact triangle obtains p_m at some",
+        "yes when ours is within the criterion's band u + d of p_m; resolved: yes when the exact triangle obtains p_m at some",
         "level even with our binary128 round-off bound against it; abs_error, abs_error_exact: |E| there.",
     });
     table.comments(report::criterion_text(criterion));
@@ -67,7 +67,7 @@ int body(const std::vector<std::string>& arguments) {
     int last = -1;
     for (const char* var : {"mid", "mean"}) {
         const report::TriangleKey key{"III", var, "known"};
-        vars.push_back({key, report::order_samples(inputs.ours(key), "p_E"),
+        vars.push_back({key, report::measured_samples(inputs.ours(key), inputs.exact(key), inputs.bound(key), "p_E"),
                         report::exact_samples(inputs.exact(key), inputs.bound(key), "p_E")});
         for (const auto& s : vars.back().ours) last = std::max(last, s.m);
     }

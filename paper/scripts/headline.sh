@@ -9,12 +9,13 @@ temp=$(mktemp "$out.tmp.XXXXXX")
 trap 'rm -f "$temp"' EXIT
 {
   echo "# The paper's headline claims beside ours (binary128) and the exact-arithmetic value of the same quantity,"
-  echo "# with the ledger's verdict; selected from $ledger, which gives every reason"
+  echo "# with the ledger's verdict; exact holds exact-arithmetic values only, resolved what binary128 resolves under"
+  echo "# the criterion; selected from $ledger, which gives every reason"
   awk '
     /^#/ || NF == 0 { next }
     !header { for (i = 1; i <= NF; i++) c[$i] = i; header = 1; next }
     { row[$c["id"]] = $0; paper[$c["id"]] = $c["paper"]; ours[$c["id"]] = $c["ours"];
-      exact[$c["id"]] = $c["exact"]; verdict[$c["id"]] = $c["verdict"] }
+      exact[$c["id"]] = $c["exact"]; resolved[$c["id"]] = $c["resolved"]; verdict[$c["id"]] = $c["verdict"] }
     END {
       n = split("A.error.m0 A.error.m4 A.order.highest C.steady.levels C.steady.order C.unsteady.order", ids, " ")
       label["A.error.m0"] = "abstract: |E| of psi(1/2), N_p = 1024"
@@ -23,11 +24,11 @@ trap 'rm -f "$temp"' EXIT
       label["C.steady.levels"] = "conclusions: levels enough (steady)"
       label["C.steady.order"] = "conclusions: order (steady)"
       label["C.unsteady.order"] = "conclusions: order (unsteady)"
-      printf "%-41s %-9s %-12s %-12s %s\n", "claim", "paper", "ours", "exact", "verdict"
+      printf "%-41s %-9s %-12s %-12s %-9s %s\n", "claim", "paper", "ours", "exact", "resolved", "verdict"
       for (k = 1; k <= n; k++) {
         id = ids[k]
         if (!(id in row)) { print "headline.sh: no ledger row " id > "/dev/stderr"; exit 1 }
-        printf "%-41s %-9s %-12s %-12s %s\n", "\"" label[id] "\"", paper[id], ours[id], exact[id], verdict[id]
+        printf "%-41s %-9s %-12s %-12s %-9s %s\n", "\"" label[id] "\"", paper[id], ours[id], exact[id], resolved[id], verdict[id]
       }
     }' "$ledger"
 } > "$temp"

@@ -20,7 +20,7 @@ std::vector<OrderSample> samples(const std::vector<std::vector<Number>>& by_m, N
 }
 
 std::vector<Number> set_of(const std::vector<OrderSample>& s, HitRule rule = HitRule::as_measured) {
-    return report::orders_of(report::obtained_orders(s, 10, report::OrderCriterion{}, rule));
+    return report::orders_of(report::obtained_orders(s, 10, report::fixed_tolerance(Number(1) / 10), rule));
 }
 
 }  // namespace
@@ -30,7 +30,7 @@ TEST_CASE("criterion: one level within 0.1 suffices; the set stops at the first 
     // but the set has stopped.
     const auto s = samples({{1.5, 2.05}, {3.2, 3.95}, {5.2, 6.15}, {8.0}});
     CHECK(set_of(s) == std::vector<Number>{2, 4});
-    const auto entries = report::obtained_orders(s, 10, report::OrderCriterion{});
+    const auto entries = report::obtained_orders(s, 10, report::fixed_tolerance(Number(1) / 10));
     REQUIRE(entries.size() == 3);
     CHECK_FALSE(entries[2].obtained);
     CHECK(entries[2].decided_Np == 16);  // the closest miss, 6.15 at the second level
@@ -54,7 +54,7 @@ TEST_CASE("criterion: orders never decrease, so round-off's low orders do not co
 TEST_CASE("criterion: several orders at one m - the longest run of levels wins", "[report][criterion]") {
     // m = 0: 2 at level 0 only; 4 at levels 1, 2 (a run of two): 4 wins.
     const auto s = samples({{2.03, 3.98, 4.02}});
-    const auto e = report::obtained_orders(s, 0, report::OrderCriterion{});
+    const auto e = report::obtained_orders(s, 0, report::fixed_tolerance(Number(1) / 10));
     REQUIRE(e.size() == 1);
     CHECK(e[0].order == 4);
     CHECK(e[0].run == 2);
@@ -69,20 +69,53 @@ TEST_CASE("criterion: spreads separate guaranteed from possible hits", "[report]
     CHECK(set_of(s, HitRule::possible) == std::vector<Number>{2, 4, 6, 8, 10, 12});
     CHECK(set_of(s) == std::vector<Number>{2, 4, 6, 8, 10});  // as measured, spreads ignored
     // order_at judges one m against one order, past the set's stop
-    const auto at = report::order_at(s, 5, 12, report::OrderCriterion{});
+    const auto at = report::order_at(s, 5, 12, report::fixed_tolerance(Number(1) / 10));
     CHECK_FALSE(at.obtained);
     CHECK(at.decided_value == Approx(12.12L));
-    CHECK(report::order_at(s, 5, 12, report::OrderCriterion{}, HitRule::possible).obtained);
+    CHECK(report::order_at(s, 5, 12, report::fixed_tolerance(Number(1) / 10), HitRule::possible).obtained);
 }
 
 TEST_CASE("criterion: its text states the tolerance and the expansion's orders", "[report][criterion]") {
-    const auto lines = report::criterion_text(report::OrderCriterion{});
+    const auto lines = report::criterion_text(report::fixed_tolerance(Number(1) / 10));
     std::string all;
     for (const auto& l : lines) all += l + " ";
     CHECK(all.find("within 0.1 of P at one level or more") != std::string::npos);
     CHECK(all.find("{2, 4, 6, 8, ...}") != std::string::npos);
-    CHECK(report::criterion_latex(report::OrderCriterion{}).find("\\{2, 4, 6, 8, \\dots\\}") != std::string::npos);
-    CHECK(report::a_priori_text(report::OrderCriterion{}) == "{2,4,6,8,...}");
+    CHECK(report::criterion_latex(report::fixed_tolerance(Number(1) / 10)).find("\\{2, 4, 6, 8, \\dots\\}") != std::string::npos);
+    CHECK(report::a_priori_text(report::fixed_tolerance(Number(1) / 10)) == "{2,4,6,8,...}");
     CHECK(report::is_prefix({2, 4}, {2, 4, 6}));
     CHECK_FALSE(report::is_prefix({2, 6}, {2, 4, 6}));
+}
+
+TEST_CASE("criterion: the data's band u + d decides, capped at dp/2", "[report][criterion]") {
+    // Hand-made exact sequences at m = 0 and 1, converging to 2 and 4 (the paper's case III shape at
+    // m = 7: 16.35, 16.08, 16.02 converging to 16). The drift d at each cell is |p_exact - P_m|.
+    std::vector<OrderSample> exact = samples({{2.6, 2.15, 2.04, 2.01}, {5.2, 4.35, 4.08, 4.02}});
+    const report::OrderCriterion rule;  // no tolerance: the band
+    report::attach_drift(exact, exact, rule);
+    const auto limits = report::exact_limits(exact, rule);
+    CHECK(limits.at(0) == 2);
+    CHECK(limits.at(1) == 4);
+    // 4.35 lies 0.35 from 4: outside any tolerance up to 0.3, yet exact arithmetic obtains 4 there,
+    // since d = 0.35 < dp/2 = 1; 5.2 (d = 1.2) cannot tell 4 from 6 and decides nothing.
+    std::vector<OrderSample> coarse;
+    for (const OrderSample& s : exact)
+        if (s.level <= 1) coarse.push_back(s);
+    const auto e = report::obtained_orders(coarse, 1, rule);
+    REQUIRE(e.size() == 2);
+    CHECK(e[1].obtained);
+    CHECK(e[1].hits == std::vector<long>{16});
+    CHECK(e[1].pre_asymptotic);  // d = 0.35 > u = 0
+    // A measured value with uncertainty u = 0.1 at the same cell: 4.4 is within u + d = 0.45 of 4.
+    std::vector<OrderSample> measured = coarse;
+    for (OrderSample& s : measured) s.spread = Number(1) / 10;
+    REQUIRE(measured.size() == 4);
+    measured[3].value = Number(44) / 10;  // m = 1 at the second level
+    report::attach_drift(measured, exact, rule);
+    CHECK(report::orders_of(report::obtained_orders(measured, 1, rule)) == std::vector<Number>{2, 4});
+    // With u = 0.7 the band 1.05 reaches dp/2: the cell no longer decides, and m = 1 is not obtained.
+    for (OrderSample& s : measured) s.spread = Number(7) / 10;
+    CHECK(report::orders_of(report::obtained_orders(measured, 1, rule)) == std::vector<Number>{2});
+    // Without an exact sequence (d unknown) the band decides nothing.
+    CHECK(report::orders_of(report::obtained_orders(samples({{2.0}}), 0, rule)).empty());
 }

@@ -25,6 +25,13 @@ TEST_CASE("verdicts: the decision table, first rule that applies", "[report][ver
     CHECK(report::decide(facts(false, true, true)) == Verdict::paper_roundoff);
     CHECK(report::decide(facts(false, false, true, true, true)) == Verdict::paper_roundoff);  // F
     CHECK(report::decide(facts(false, false, true, true, false)) == Verdict::both_roundoff);
+    {
+        report::Evidence a = facts(false, true, true);
+        a.pre_asymptotic = true;  // A before F and O: the departure is the sequence's own drift
+        CHECK(report::decide(a) == Verdict::pre_asymptotic);
+        a.paper_agrees = true;  // P with O: reproduced wins
+        CHECK(report::decide(a) == Verdict::reproduced);
+    }
     // ours outside our own bound: differs, whatever the digits say
     CHECK(report::decide(facts(true, true, false)) == Verdict::differs);
     CHECK(report::decide(facts(false, true, false)) == Verdict::differs);
@@ -41,7 +48,7 @@ TEST_CASE("verdicts: names and the stated table", "[report][verdict]") {
     std::vector<std::string> names;
     for (const Verdict v : report::all_verdicts()) names.push_back(report::verdict_name(v));
     CHECK(names == std::vector<std::string>{"reproduced", "paper-roundoff", "our-roundoff", "both-roundoff", "misprint",
-                                            "differs"});
+                                            "differs", "pre-asymptotic"});
     std::string text;
     for (const auto& line : report::decision_table_text()) text += line + "\n";
     for (const auto& name : names) CHECK(text.find(name) != std::string::npos);
