@@ -13,7 +13,8 @@ target_link_libraries(report_support PUBLIC levels_format program_harness)
 
 if(SPH_TESTS)
   add_executable(report_support_tests tests/test_decimal.cpp tests/test_rre_output.cpp tests/test_order_criterion.cpp
-                 tests/test_roundoff_bound.cpp tests/test_verdict.cpp tests/test_ledger_rules.cpp)
+                 tests/test_roundoff_bound.cpp tests/test_verdict.cpp tests/test_ledger_rules.cpp tests/test_ledger.cpp)
   target_link_libraries(report_support_tests PRIVATE report_support reference_core rre_core test_main)
+  target_compile_definitions(report_support_tests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(report_support_tests)
 endif()

@@ -69,9 +69,14 @@ std::string number_reason(Verdict v, const Line& l, Number bound, Number dep) {
         case Verdict::our_roundoff:
             return "ours departs within our bound: " + (o.empty() ? "" : o + ", ") + "|ours - exact| = " + sci(dep) +
                    " <= " + sci(bound);
-        case Verdict::paper_roundoff:
-            return "the paper departs" + (p.empty() ? "" : ": " + p) + "; ours within our bound " + sci(bound) +
-                   (o.empty() ? "" : " (" + o + ")");
+        case Verdict::paper_roundoff: {
+            const auto f = report::parse_decimal(l.ours_exact);
+            const Number x = f ? report::to_long_double(*f) : 1;
+            const bool far = x > 2 || x < Number(1) / 2;
+            return "the paper departs from exact by more than our bound" + (p.empty() ? "" : " (" + p + ")") +
+                   "; ours is within our bound " + sci(bound) + (o.empty() ? "" : " (" + o + ")") +
+                   (far ? ": ours is round-off within the bound, not the exact value" : "");
+        }
         case Verdict::both_roundoff:
             return "both depart, the paper within our bound " + sci(bound) + (p.empty() ? "" : ": " + p) +
                    (o.empty() ? "" : ", " + o);
@@ -585,6 +590,10 @@ private:
         Line l = number_line(v, ours, guaranteed, PrintRule::magnitude, smallest, o, "",
                              "the smallest guaranteed error |E_exact| + bound, case " + best_key.case_ + " at Np = " +
                                  std::to_string(best->Np) + ", m = " + std::to_string(best->m));
+        for (const auto& [from, to] : {std::make_pair(std::string("paper/exact"), std::string("paper/guaranteed")),
+                                       std::make_pair(std::string("ours/exact"), std::string("ours/guaranteed"))})
+            for (std::size_t at = l.reason.find(from); at != std::string::npos; at = l.reason.find(from, at + to.size()))
+                l.reason.replace(at, from.size(), to);
         l.guaranteed = l.exact;
         l.exact = shown(in_.exact(best_key).number_text(best->Np, best->m, "abs_error"), v.paper);
         l.paper_exact = factor(v.paper, in_.exact(best_key).number_text(best->Np, best->m, "abs_error"));
@@ -1066,7 +1075,9 @@ void note_tolerance_dependence(std::vector<LedgerLine>& lines, const std::vector
         for (const auto& [t, v] : s.at) band += (band.empty() ? "" : ", ") + order_text(t) + " " + verdict_name(v);
         for (LedgerLine& l : lines)
             if (l.is_set && l.id == s.id)
-                l.reason += std::string(l.reason.empty() ? "" : "; ") + "tolerance-dependent: at fixed tolerances 0.05-0.5 " + band;
+                l.reason += std::string(l.reason.empty() ? "" : "; ") + "tolerance-dependent (fixed tolerances " +
+                            order_text(sensitivity_tolerances().front()) + "-" + order_text(sensitivity_tolerances().back()) +
+                            "): " + band;
     }
 }
 
