@@ -756,7 +756,7 @@ check-loaders: check-regen | $(DEPS_CHECK)
 # README.md quotes generated files verbatim between marker lines (paper/scripts/readme_quotes.sh
 # says which lines); the quotes must match the committed files, which check-regen compares.
 README_QUOTES := $(TABLES)/headline.txt $(TABLES)/table4.txt $(TABLES)/table5.txt $(TABLES)/ledger.txt \
-                 $(DATA)/examples/heun_logistic_best.txt
+                 $(TABLES)/ledger_sensitivity.txt $(TABLES)/paper_orders.txt $(DATA)/examples/heun_logistic_best.txt
 check-readme:
 	bash $(SCRIPTS)/readme_quotes.sh check README.md
 

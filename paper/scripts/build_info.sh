@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # build_info.sh OUT: the report's title-page facts as LaTeX macros (\BuildCommit, \BuildDate,
-# \BuildCompiler, \BuildBoost, \BuildGSL, \BuildGnuplot, \BuildTeX). Machine- and commit-dependent,
+# \BuildCompiler, \BuildBoost, \BuildGSL, \BuildMPFR, \BuildMpmath, \BuildCMake, \BuildGnuplot, \BuildTeX). Machine- and commit-dependent,
 # so it lives under build/ and is never committed. OUT is rewritten only when its text changes, so
 # that the PDF is not rebuilt for nothing.
 set -euo pipefail
@@ -19,6 +19,8 @@ else
   commit_date=unknown
 fi
 boost=$(sed -n 's/^#define BOOST_LIB_VERSION "\(.*\)"/\1/p' /usr/include/boost/version.hpp 2>/dev/null | tr _ .)
+mpfr=$(sed -n 's/^#define MPFR_VERSION_STRING "\(.*\)"/\1/p' /usr/include/mpfr.h 2>/dev/null)
+mpmath=$(python3 -c 'import mpmath; print(mpmath.__version__)' 2>/dev/null || true)
 
 mkdir -p "$(dirname "$out")"
 temp=$(mktemp "$out.tmp.XXXXXX")
@@ -30,6 +32,9 @@ trap 'rm -f "$temp"' EXIT
   printf '\\newcommand\\BuildCompiler{%s}\n' "$(first_line g++ --version | tex)"
   printf '\\newcommand\\BuildBoost{%s}\n' "${boost:-unknown}"
   printf '\\newcommand\\BuildGSL{%s}\n' "$(first_line gsl-config --version | tex)"
+  printf '\\newcommand\\BuildMPFR{%s}\n' "$(printf '%s' "${mpfr:-unknown}" | tex)"
+  printf '\\newcommand\\BuildMpmath{%s}\n' "$(printf '%s' "${mpmath:-unknown}" | tex)"
+  printf '\\newcommand\\BuildCMake{%s}\n' "$(first_line cmake --version | tex)"
   printf '\\newcommand\\BuildGnuplot{%s}\n' "$(first_line gnuplot --version | tex)"
   printf '\\newcommand\\BuildTeX{%s}\n' "$(first_line pdflatex --version | tex)"
 } > "$temp"

@@ -25,7 +25,9 @@ extract() {
   [ -f "$file" ] || { echo "readme_quotes.sh: error: $file: no such file (run make paper)" >&2; exit 1; }
   case $(basename "$file") in
     table4.txt|table5.txt|headline.txt) grep -v '^#' "$file" ;;                        # the table itself
-    ledger.txt) grep -E '^# (Table [0-9](, elements|, sets)?|abstract, Section 4, conclusions|all):' "$file" ;;  # the counts
+    ledger_sensitivity.txt) grep -v '^#' "$file"; grep -E '^# sets reproduced' "$file" ;;  # the table, the tally
+    paper_orders.txt) grep -v '^#' "$file" | grep -v '^"Table 1"' ;;                  # the header, the text's cells
+    ledger.txt) grep -E '^# (Table [0-9](, elements|, sets)?|abstract, Section 4, conclusions|all|computed numbers|definitional numbers[^:]*|defects):' "$file" ;;  # the counts
     *_best.txt) grep -E '^# (rre |uncertainty)' "$file"; grep -v '^#' "$file" ;;        # command, rule, rows
     coverage.txt) grep -E '^# (best|lsq): ' "$file" ;;                                      # the summary
     *) echo "readme_quotes.sh: error: no quote rule for $1" >&2; exit 1 ;;
