@@ -48,13 +48,14 @@ int body(const std::vector<std::string>& arguments) {
     const report::OrderCriterion criterion;
     std::vector<std::string> columns{"m", "p_m"};
     for (const char* var : {"mid", "mean"})
-        for (const char* name : {"Np", "p_E", "p_E_exact", "obtained", "resolved", "abs_error", "abs_error_exact"})
+        for (const char* name : {"Np", "p_E", "p_E_exact", "band", "obtained", "resolved", "abs_error", "abs_error_exact"})
             columns.push_back(std::string(name) + "_" + var);
     report::TextTable table("best_orders " + inputs.provenance(), columns);
     table.comments({
         "Fig. 15 data: case III, known-order RRE, p_E of psi(1/2) (_mid) and psi_mean (_mean) per extrapolation m,",
         "judged against p_m = p0 + m dp (Eq. 34) at every m. Np: the level deciding the criterion at m (the hit",
-        "nearest p_m, or the closest miss); p_E: ours there; p_E_exact: the exact-arithmetic p_E there; obtained:",
+        "nearest p_m, or the closest miss); p_E: ours there; p_E_exact: the exact-arithmetic p_E there; band: the",
+        "criterion's u + d there (NA: it reaches dp/2, or no exact limit at m: the cell decides nothing); obtained:",
         "yes when ours is within the criterion's band u + d of p_m; resolved: yes when the exact triangle obtains p_m at some",
         "level even with our binary128 round-off bound against it; abs_error, abs_error_exact: |E| there.",
     });
@@ -78,7 +79,7 @@ int body(const std::vector<std::string>& arguments) {
             const report::OrderAtM ours = report::order_at(v.ours, m, p_m, criterion);
             const report::OrderAtM resolved = report::order_at(v.exact, m, p_m, criterion, report::HitRule::guaranteed);
             if (!ours.any_value) {
-                row.insert(row.end(), {"NA", "NA", "NA", "no", resolved.obtained ? "yes" : "no", "NA", "NA"});
+                row.insert(row.end(), {"NA", "NA", "NA", "NA", "no", resolved.obtained ? "yes" : "no", "NA", "NA"});
                 continue;
             }
             const report::RreCell* o = inputs.ours(v.key).find(ours.decided_Np, m);
@@ -86,6 +87,8 @@ int body(const std::vector<std::string>& arguments) {
             row.push_back(std::to_string(ours.decided_Np));
             row.push_back(report::fixed_text(ours.decided_value, 4));
             row.push_back(e && e->p_E ? report::fixed_text(*e->p_E, 4) : "NA");
+            const Number band = ours.decided_spread + ours.decided_drift;
+            row.push_back(band < criterion.dp / 2 ? report::fixed_text(band, 4) : "NA");
             row.push_back(ours.obtained ? "yes" : "no");
             row.push_back(resolved.obtained ? "yes" : "no");
             row.push_back(sci(o ? o->abs_error : std::nullopt));
