@@ -354,9 +354,9 @@ private:
         evidence.pre_asymptotic = !same && parts_pre_asymptotic(s, p, m);
         l.verdict = report::decide(evidence);
         const Number P = m < p.size() ? p[m] : (m < g.size() ? g[m] : criterion_.p0 + Number(m) * criterion_.dp);
-        if (m < g.size() && s.guaranteed[m].pre_asymptotic && l.verdict == Verdict::reproduced)
-            l.reason = "every hit pre-asymptotic (drift d > our bound u): " + decided_at(key, static_cast<int>(m), P);
-        else if (l.verdict != Verdict::reproduced)
+        if (m < g.size() && s.guaranteed[m].pre_asymptotic)
+            l.drift_note = "every hit pre-asymptotic (drift d > our bound u): " + decided_at(key, static_cast<int>(m), P);
+        if (l.verdict != Verdict::reproduced)
             l.reason = decided_at(key, static_cast<int>(m), P) + "; resolved " + text(g) + ", exact " + text(a);
         if (l.verdict == Verdict::differs && m < p.size())
             l.reason = "exact arithmetic does not obtain the paper's " + report::order_text(p[m]) +
@@ -374,7 +374,8 @@ private:
             if (o.case_ == key.case_ && o.var == key.var && o.m == m && o.Np == std::stol(v.Np))
                 return "the paper's own p_E there " + report::fixed_text(o.paper, 2) + " (from |E| " + o.fine + " and " +
                        o.coarse + " at Np = " + std::to_string(o.Np / 2) + "), ours " + report::fixed_text(o.ours, 3) +
-                       ", exact " + report::fixed_text(o.exact, 3) + ": " + report::verdict_name(o.verdict);
+                       ", exact " + report::fixed_text(o.exact, 3) + " (by the round-off rule of the errors: " +
+                       report::verdict_name(o.verdict) + ")";
         return "";
     }
 
@@ -1053,35 +1054,37 @@ const std::vector<Number>& sensitivity_tolerances() {
     return t;
 }
 
-std::vector<SetSensitivity> set_sensitivity(const ThreeWayInputs& inputs, const std::vector<PaperValue>& values,
+std::vector<VerdictSensitivity> verdict_sensitivity(const ThreeWayInputs& inputs, const std::vector<PaperValue>& values,
                                             const std::string& paper_file) {
-    std::vector<SetSensitivity> out;
-    for (const LedgerLine& l : build_ledger(inputs, values, paper_file))
-        if (l.is_set) out.push_back({l.id, l.verdict, {}});
+    std::vector<VerdictSensitivity> out;
+    for (const LedgerLine& l : build_ledger(inputs, values, paper_file)) out.push_back({l.id, l.is_set, l.verdict, {}});
     for (const Number t : sensitivity_tolerances()) {
         std::size_t i = 0;
         for (const LedgerLine& l : build_ledger(inputs, values, paper_file, fixed_tolerance(t)))
-            if (l.is_set) out[i++].at.push_back({t, l.verdict});
+            out[i++].at.push_back({t, l.verdict});
     }
     return out;
 }
 
-void note_tolerance_dependence(std::vector<LedgerLine>& lines, const std::vector<SetSensitivity>& sensitivity) {
-    for (const SetSensitivity& s : sensitivity) {
+void note_tolerance_dependence(std::vector<LedgerLine>& lines, const std::vector<VerdictSensitivity>& sensitivity) {
+    for (const VerdictSensitivity& s : sensitivity) {
         bool changes = false;
         for (const auto& [t, v] : s.at) changes = changes || v != s.at.front().second;
         if (!changes) continue;
         std::string band;
         for (const auto& [t, v] : s.at) band += (band.empty() ? "" : ", ") + order_text(t) + " " + verdict_name(v);
         for (LedgerLine& l : lines)
-            if (l.is_set && l.id == s.id)
-                l.reason += std::string(l.reason.empty() ? "" : "; ") + "tolerance-dependent (fixed tolerances " +
+            if (l.id == s.id)
+                l.reason += std::string(l.reason.empty() ? "" : "; ") +
+                            (l.drift_note.empty() || l.reason.find("pre-asymptotic") != std::string::npos ? ""
+                                                                                                  : l.drift_note + "; ") +
+                            "tolerance-dependent (fixed tolerances " +
                             order_text(sensitivity_tolerances().front()) + "-" + order_text(sensitivity_tolerances().back()) +
                             "): " + band;
     }
 }
 
-std::string sensitivity_text(const std::vector<SetSensitivity>& s, const std::string& provenance) {
+std::string sensitivity_text(const std::vector<VerdictSensitivity>& s, const std::string& provenance) {
     std::vector<std::string> columns{"set", "rule"};
     for (const Number t : sensitivity_tolerances()) columns.push_back("tol_" + order_text(t));
     columns.push_back("changes");
@@ -1092,7 +1095,10 @@ std::string sensitivity_text(const std::vector<SetSensitivity>& s, const std::st
         "of it. changes: yes when the verdict moves inside the band 0.05-0.5 (tolerance-dependent).",
     });
     std::vector<int> equal(sensitivity_tolerances().size() + 1, 0);
+    std::size_t sets = 0;
     for (const auto& x : s) {
+        if (!x.is_set) continue;
+        ++sets;
         std::vector<std::string> row{x.id, verdict_name(x.rule)};
         bool changes = false;
         if (x.rule == Verdict::reproduced) ++equal[0];
@@ -1105,14 +1111,14 @@ std::string sensitivity_text(const std::vector<SetSensitivity>& s, const std::st
         table.row(row);
     }
     std::string line = "sets reproduced (ours and the paper's agree with the resolved set): rule " + std::to_string(equal[0]) +
-                       "/" + std::to_string(s.size());
+                       "/" + std::to_string(sets);
     for (std::size_t i = 0; i < sensitivity_tolerances().size(); ++i)
-        line += ", " + order_text(sensitivity_tolerances()[i]) + " " + std::to_string(equal[i + 1]) + "/" + std::to_string(s.size());
+        line += ", " + order_text(sensitivity_tolerances()[i]) + " " + std::to_string(equal[i + 1]) + "/" + std::to_string(sets);
     table.comment(line);
     return table.text();
 }
 
-std::string sensitivity_latex(const std::vector<SetSensitivity>& s, const std::string& provenance) {
+std::string sensitivity_latex(const std::vector<VerdictSensitivity>& s, const std::string& provenance) {
     std::string out = "% " + provenance + "\n% Generated: do not edit.\n";
     out += "\\begin{table}[htbp]\\centering\n\\caption{Each order set's verdict by the criterion's own band $u + d$ beside "
            "the verdict at fixed tolerances (a reported parameter).}\\label{tab:sensitivity}\n";
@@ -1122,6 +1128,7 @@ std::string sensitivity_latex(const std::vector<SetSensitivity>& s, const std::s
     for (const Number t : sensitivity_tolerances()) out += " & " + order_text(t);
     out += " \\\\\n\\midrule\n";
     for (const auto& x : s) {
+        if (!x.is_set) continue;
         out += "\\texttt{" + latex_escape(x.id) + "} & " + verdict_name(x.rule);
         for (const auto& [t, v] : x.at) out += " & " + std::string(verdict_name(v));
         out += " \\\\\n";

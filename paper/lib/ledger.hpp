@@ -29,6 +29,7 @@ struct LedgerLine {
     Verdict verdict = Verdict::differs;
     std::string defect = "NA";  // D1, D2, ...: the paper's contradiction this number belongs to
     std::string reason;
+    std::string drift_note;     // every hit pre-asymptotic: stated where a tolerance would decide otherwise
     bool is_set = false;
     bool definitional = false;  // h, a-priori p_m, level and particle counts: fixed by the setup
     std::string set_of;         // an element's set (the set line's id)
@@ -41,17 +42,19 @@ struct LedgerLine {
 std::vector<LedgerLine> build_ledger(const ThreeWayInputs& inputs, const std::vector<PaperValue>& values,
                                      const std::string& paper_file, const OrderCriterion& criterion = {});
 
-// Each set's verdict at fixed tolerances (a reported parameter) beside the criterion's own.
-struct SetSensitivity {
+// Each line's verdict at fixed tolerances (a reported parameter) beside the criterion's own.
+struct VerdictSensitivity {
     std::string id;
+    bool is_set = false;
     Verdict rule;
     std::vector<std::pair<Number, Verdict>> at;  // (tolerance, verdict)
 };
 const std::vector<Number>& sensitivity_tolerances();  // 0.05, 0.1, 0.2, 0.5
-std::vector<SetSensitivity> set_sensitivity(const ThreeWayInputs& inputs, const std::vector<PaperValue>& values,
+std::vector<VerdictSensitivity> verdict_sensitivity(const ThreeWayInputs& inputs, const std::vector<PaperValue>& values,
                                             const std::string& paper_file);
-// Appends "tolerance-dependent" with the band to the reason of every set whose verdict changes.
-void note_tolerance_dependence(std::vector<LedgerLine>& lines, const std::vector<SetSensitivity>& sensitivity);
+// Appends "tolerance-dependent" with the band to the reason of every line whose verdict changes
+// inside the band (and, for an element, its drift note: the drift is what a tolerance misses).
+void note_tolerance_dependence(std::vector<LedgerLine>& lines, const std::vector<VerdictSensitivity>& sensitivity);
 
 // The paper's own p_E wherever its printed |E| allow (Table 1; Section 4 and Table 5 with the
 // exact error of the coarser cell where the paper prints none), beside ours and exact.
@@ -74,8 +77,8 @@ std::string ledger_text(const std::vector<LedgerLine>& lines, const std::string&
 std::string ledger_latex(const std::vector<LedgerLine>& lines, const std::string& provenance);
 std::string ledger_summary(const std::vector<LedgerLine>& lines, const std::string& provenance);
 std::string ledger_grid(const std::vector<LedgerLine>& lines, const std::string& provenance);
-std::string sensitivity_text(const std::vector<SetSensitivity>& s, const std::string& provenance);
-std::string sensitivity_latex(const std::vector<SetSensitivity>& s, const std::string& provenance);
+std::string sensitivity_text(const std::vector<VerdictSensitivity>& s, const std::string& provenance);
+std::string sensitivity_latex(const std::vector<VerdictSensitivity>& s, const std::string& provenance);
 std::string paper_orders_text(const std::vector<PaperOrder>& p, const std::string& provenance);
 std::string paper_orders_latex(const std::vector<PaperOrder>& p, const std::string& provenance);
 

@@ -49,7 +49,7 @@ int body(const std::vector<std::string>& arguments) {
     const std::string provenance = "ledger --paper " + paper_file + " " + inputs.provenance();
     const std::vector<report::PaperValue> values = report::read_paper_values(paper_file);
     std::vector<report::LedgerLine> lines = report::build_ledger(inputs, values, paper_file);
-    const std::vector<report::SetSensitivity> bands = report::set_sensitivity(inputs, values, paper_file);
+    const std::vector<report::VerdictSensitivity> bands = report::verdict_sensitivity(inputs, values, paper_file);
     report::note_tolerance_dependence(lines, bands);
     const std::vector<report::PaperOrder> paper_orders = report::paper_orders(inputs, values);
     const std::string outputs[] = {
