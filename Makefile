@@ -326,14 +326,15 @@ $(TABLES)/fig15_best_orders.txt: $(BEST_ORDERS) $(call three_way_files,3,$(VARS)
 # The reproduction ledger: every number the paper prints, beside ours and the exact-arithmetic
 # value, with a verdict; in text, LaTeX, the report's summary and the Table 1 verdict grid; each set's
 # verdict at fixed tolerances; the paper's own p_E from its printed errors.
-LEDGER_OUTPUTS := $(TABLES)/ledger.txt $(TABLES)/ledger.tex $(TABLES)/ledger_summary.tex $(TABLES)/fig_ledger_table1.txt \
+LEDGER_OUTPUTS := $(TABLES)/ledger.txt $(TABLES)/ledger.tex $(TABLES)/ledger_sets.tex $(TABLES)/ledger_summary.tex \
+                  $(TABLES)/fig_ledger_table1.txt \
                   $(TABLES)/ledger_sensitivity.txt $(TABLES)/ledger_sensitivity.tex $(TABLES)/paper_orders.txt \
                   $(TABLES)/paper_orders.tex
 $(LEDGER_OUTPUTS) &: $(LEDGER) paper/paper_values.txt $(call three_way_files,$(CASES),$(VARS),$(ORDERS)) \
                      $(call levels_files,$(CASES))
 	@mkdir -p $(@D)
 	$(LEDGER) --paper paper/paper_values.txt $(call three_way_options,$(CASES),$(VARS),$(ORDERS)) \
-	  $(call levels_options,$(CASES)) --txt $(TABLES)/ledger.txt --tex $(TABLES)/ledger.tex \
+	  $(call levels_options,$(CASES)) --txt $(TABLES)/ledger.txt --tex $(TABLES)/ledger.tex --sets-tex $(TABLES)/ledger_sets.tex \
 	  --summary $(TABLES)/ledger_summary.tex --grid $(TABLES)/fig_ledger_table1.txt \
 	  --sensitivity $(TABLES)/ledger_sensitivity.txt --sensitivity-tex $(TABLES)/ledger_sensitivity.tex \
 	  --paper-orders $(TABLES)/paper_orders.txt --paper-orders-tex $(TABLES)/paper_orders.tex
@@ -646,7 +647,9 @@ FIG_ORDERS := fig04_case1_mid_orders fig06_case2_mid_orders fig08_case3_mid_orde
 fig_rre = $(DATA)/rre/$(word 2,$(subst _, ,$(1)))_cubic_$(word 3,$(subst _, ,$(1)))_$(2).txt
 $(foreach f,$(FIG_ERROR),$(eval FIGURE_LIBS_$(f) := $(SCRIPTS)/errorplot.gp))
 $(foreach f,$(FIG_ORDERS),$(eval FIGURE_LIBS_$(f) := $(SCRIPTS)/ordersplot.gp))
-$(foreach f,$(FIG_ERROR),$(eval $(call figure,$(f),$(call fig_rre,$(f),known))))
+$(foreach f,$(filter-out fig03_case1_mid_error,$(FIG_ERROR)),$(eval $(call figure,$(f),$(call fig_rre,$(f),known))))
+# Fig. 3 draws the paper's own Table 1 values over ours.
+$(eval $(call figure,fig03_case1_mid_error,$(call fig_rre,fig03_case1_mid_error,known) $(TABLES)/fig_ledger_table1.txt))
 $(foreach f,$(FIG_ORDERS),$(eval $(call figure,$(f),$(call fig_rre,$(f),apparent) $(call fig_rre,$(f),known))))
 $(eval $(call figure,fig15_case3_best_orders,$(TABLES)/fig15_best_orders.txt))
 $(eval $(call figure,fig_ledger_table1,$(TABLES)/fig_ledger_table1.txt))

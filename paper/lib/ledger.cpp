@@ -864,22 +864,6 @@ std::string ledger_latex(const std::vector<LedgerLine>& lines, const std::string
     }
     out += "\\bottomrule\n\\end{tabular}\\par}\n\\end{table}\n\n";
 
-    // Tables 3 and 4: the sets, with their elements' verdicts
-    out += "\\begin{table}[htbp]\\centering\n\\caption{The ledger of Tables~3 and~4: each set as the paper prints it, "
-           "ours, the exact-arithmetic set over the same levels, the set a binary128 computation with our round-off "
-           "resolves, the set's verdict and its elements' verdicts in order (" + legend + ").}\\label{tab:ledger-sets}\n";
-    out += "{\\scriptsize\n\\begin{tabular}{lllllll}\n\\toprule\nSet & Paper & Ours & Exact & Resolved & Verdict & Elements "
-           "\\\\\n\\midrule\n";
-    std::map<std::string, std::string> elements;  // set id -> its elements' codes, in order
-    for (const auto& l : lines)
-        if (!l.set_of.empty()) elements[l.set_of] += code_of(l.verdict);
-    for (const auto& l : lines)
-        if (l.is_set)
-            out += "\\texttt{" + report::latex_escape(l.id) + "} & " + tex_number(l.paper) + " & " + tex_number(l.ours) +
-                   " & " + tex_number(l.exact) + " & " + tex_number(l.resolved) + " & " + report::verdict_name(l.verdict) + " & \\texttt{" +
-                   elements[l.id] + "} \\\\\n";
-    out += "\\bottomrule\n\\end{tabular}\\par}\n\\end{table}\n\n";
-
     // Table 5 and the claims of the text
     out += "{\\scriptsize\n\\begin{longtable}{@{}l>{\\raggedright\\arraybackslash}p{2.2cm}>{\\raggedright\\arraybackslash}"
            "p{2.2cm}>{\\raggedright\\arraybackslash}p{2.2cm}l>{\\raggedright\\arraybackslash}p{3.8cm}@{}}\n";
@@ -903,6 +887,29 @@ std::string ledger_latex(const std::vector<LedgerLine>& lines, const std::string
                " \\\\\n";
     }
     out += "\\end{longtable}\n}\n";
+    return out;
+}
+
+std::string ledger_sets_latex(const std::vector<LedgerLine>& lines, const std::string& provenance) {
+    std::string out = "% " + provenance + "\n% Generated: do not edit.\n";
+    const auto legend = std::string("R reproduced, P paper-roundoff, O our-roundoff, B both-roundoff, M misprint, D differs, "
+                                    "A pre-asymptotic");
+    // Tables 3 and 4: the sets, with their elements' verdicts
+    out += "\\begin{table}[htbp]\\centering\n\\caption{The ledger of Tables~3 and~4: each set as the paper prints it, "
+           "ours, the exact-arithmetic set over the same levels, the set a binary128 computation with our round-off "
+           "resolves, the set's verdict and its elements' verdicts in order (" + legend + ").}\\label{tab:ledger-sets}\n";
+    out += "{\\scriptsize\n\\begin{tabular}{lllllll}\n\\toprule\nSet & Paper & Ours & Exact & Resolved & Verdict & Elements "
+           "\\\\\n\\midrule\n";
+    std::map<std::string, std::string> elements;  // set id -> its elements' codes, in order
+    for (const auto& l : lines)
+        if (!l.set_of.empty()) elements[l.set_of] += code_of(l.verdict);
+    for (const auto& l : lines)
+        if (l.is_set)
+            out += "\\texttt{" + report::latex_escape(l.id) + "} & " + tex_number(l.paper) + " & " + tex_number(l.ours) +
+                   " & " + tex_number(l.exact) + " & " + tex_number(l.resolved) + " & " + report::verdict_name(l.verdict) + " & \\texttt{" +
+                   elements[l.id] + "} \\\\\n";
+    out += "\\bottomrule\n\\end{tabular}\\par}\n\\end{table}\n\n";
+
     return out;
 }
 

@@ -75,6 +75,8 @@ std::vector<PaperOrder> paper_orders(const ThreeWayInputs& inputs, const std::ve
 // Table 1 verdict grid, the sensitivity table (text and LaTeX), the paper's own p_E (text, LaTeX).
 std::string ledger_text(const std::vector<LedgerLine>& lines, const std::string& provenance, const ThreeWayInputs& in);
 std::string ledger_latex(const std::vector<LedgerLine>& lines, const std::string& provenance);
+// Tables 3 and 4 as sets: the paper's, ours, exact, resolved, the verdicts (the report's body).
+std::string ledger_sets_latex(const std::vector<LedgerLine>& lines, const std::string& provenance);
 std::string ledger_summary(const std::vector<LedgerLine>& lines, const std::string& provenance);
 std::string ledger_grid(const std::vector<LedgerLine>& lines, const std::string& provenance);
 std::string sensitivity_text(const std::vector<VerdictSensitivity>& s, const std::string& provenance);

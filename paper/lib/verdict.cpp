@@ -56,18 +56,16 @@ std::vector<std::string> decision_table_text() {
 
 std::string decision_table_latex() {
     return "Each number the paper prints is set beside the exact-arithmetic value of the same quantity and ours "
-           "(binary128). Five facts decide: \\emph{P}, the paper's digits equal the exact value under the table's own "
-           "printing rule; \\emph{O}, ours printed by the same rule equals the exact value printed by it; \\emph{B}, "
-           "ours lies within our derived binary128 bound of the exact value; \\emph{C}, exact arithmetic does not "
-           "contradict the paper (for a number always; for an order set, it is a prefix of the exact-arithmetic set "
-           "over the same levels); \\emph{F}, the paper departs beyond our bound (no value within the bound "
-           "of the exact one prints as the paper's digits; for a set, the paper stops before the resolved set's "
-           "end); \\emph{A}, where the paper and the resolved set part, the order rests on pre-asymptotic hits "
-           "(exact drift larger than our bound). The verdict is the first that applies: \\emph{misprint}, the "
-           "paper contradicts itself; \\emph{differs}, not B or not C; \\emph{reproduced}, P and O; "
-           "\\emph{our-roundoff}, P and not O; \\emph{pre-asymptotic}, not P and A; \\emph{paper-roundoff}, not "
-           "P, and O or F: the paper departs from exact by more than our bound, ours is within our bound; "
-           "\\emph{both-roundoff}, otherwise.";
+           "(binary128); the paper's digits and ours are read by the table's own printing rule, an order set against "
+           "the set binary128 resolves. The verdict is the first that applies: \\emph{misprint}, the paper "
+           "contradicts itself; \\emph{differs}, ours lies outside our derived binary128 bound of the exact value, "
+           "or exact arithmetic contradicts the paper (an order set: the paper's is no prefix of the exact-arithmetic "
+           "set); \\emph{reproduced}, the paper's digits and ours both equal the exact value; \\emph{our-roundoff}, "
+           "the paper's do and ours departs within our bound; \\emph{pre-asymptotic}, the paper parts from the "
+           "resolved set where every hit is pre-asymptotic (exact drift larger than our bound); "
+           "\\emph{paper-roundoff}, the paper departs from exact by more than our bound, ours is within our bound "
+           "(a set: the paper stops before the resolved set's end); \\emph{both-roundoff}, both depart, the paper "
+           "within our bound.";
 }
 
 }  // namespace report

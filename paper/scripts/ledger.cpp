@@ -7,7 +7,7 @@
 //   ledger --paper paper/paper_values.txt
 //          --rre CASE:VAR:ORDERS=FILE (12) --exact-rre CASE:VAR:ORDERS=FILE (12)
 //          --levels CASE=FILE (3) --exact-levels CASE=FILE (3)
-//          --txt paper/tables/ledger.txt --tex paper/tables/ledger.tex
+//          --txt paper/tables/ledger.txt --tex paper/tables/ledger.tex --sets-tex paper/tables/ledger_sets.tex
 //          --summary paper/tables/ledger_summary.tex --grid paper/tables/fig_ledger_table1.txt
 //          --sensitivity paper/tables/ledger_sensitivity.txt --sensitivity-tex paper/tables/ledger_sensitivity.tex
 //          --paper-orders paper/tables/paper_orders.txt --paper-orders-tex paper/tables/paper_orders.tex
@@ -27,7 +27,7 @@
 namespace {
 
 int body(const std::vector<std::string>& arguments) {
-    std::string paper_file, txt, tex, summary, grid, sensitivity, sensitivity_tex, orders, orders_tex;
+    std::string paper_file, txt, tex, sets_tex, summary, grid, sensitivity, sensitivity_tex, orders, orders_tex;
     report::ThreeWayInputs inputs;
     cli::Options options("ledger", "usage: ledger --paper FILE --rre ... --exact-rre ... --levels ... --exact-levels ... "
                                    "--txt FILE --tex FILE --summary FILE --grid FILE",
@@ -36,13 +36,14 @@ int body(const std::vector<std::string>& arguments) {
     inputs.declare(options);
     options.text("txt", txt, "FILE", "the ledger as a text table")
         .text("tex", tex, "FILE", "the ledger as LaTeX grids (the report's appendix)")
+        .text("sets-tex", sets_tex, "FILE", "Tables 3 and 4 as sets beside exact and resolved, LaTeX (the report's body)")
         .text("summary", summary, "FILE", "the counts as LaTeX \\DefNum macros")
         .text("grid", grid, "FILE", "Table 1's verdicts as figure data")
         .text("sensitivity", sensitivity, "FILE", "each set's verdict at fixed tolerances beside the rule's (text)")
         .text("sensitivity-tex", sensitivity_tex, "FILE", "the same as a LaTeX table")
         .text("paper-orders", orders, "FILE", "the paper's own p_E from its printed |E|, beside ours and exact (text)")
         .text("paper-orders-tex", orders_tex, "FILE", "the same as a LaTeX table")
-        .require("paper").require("txt").require("tex").require("summary").require("grid").require("sensitivity")
+        .require("paper").require("txt").require("tex").require("sets-tex").require("summary").require("grid").require("sensitivity")
         .require("sensitivity-tex").require("paper-orders").require("paper-orders-tex");
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
     inputs.check();
@@ -56,9 +57,10 @@ int body(const std::vector<std::string>& arguments) {
         report::ledger_text(lines, provenance, inputs),  report::ledger_latex(lines, provenance),
         report::ledger_summary(lines, provenance),       report::ledger_grid(lines, provenance),
         report::sensitivity_text(bands, provenance),     report::sensitivity_latex(bands, provenance),
-        report::paper_orders_text(paper_orders, provenance), report::paper_orders_latex(paper_orders, provenance)};
-    const std::string* paths[] = {&txt, &tex, &summary, &grid, &sensitivity, &sensitivity_tex, &orders, &orders_tex};
-    for (std::size_t i = 0; i < 8; ++i) report::write_output(*paths[i], outputs[i]);
+        report::paper_orders_text(paper_orders, provenance), report::paper_orders_latex(paper_orders, provenance),
+        report::ledger_sets_latex(lines, provenance)};
+    const std::string* paths[] = {&txt, &tex, &summary, &grid, &sensitivity, &sensitivity_tex, &orders, &orders_tex, &sets_tex};
+    for (std::size_t i = 0; i < 9; ++i) report::write_output(*paths[i], outputs[i]);
     return levels::exit_ok;
 }
 
