@@ -14,7 +14,7 @@ SCRIPT = ARG0
 if (ARGC != 2) { print "usage: gnuplot -c ".SCRIPT." DATA OUT"; exit status 2 }
 DATA = ARG1
 OUT = ARG2
-W = 18
+W = 17
 H = 9
 here(s, i) = (i < 1) ? "" : (s[i:i] eq "/" ? s[1:i] : here(s, i - 1))
 load here(ARG0, strlen(ARG0))."figlib.gp"
@@ -49,8 +49,8 @@ set title "(a) orders"
 set ylabel "order of accuracy"
 set yrange [-1:2 * M_LAST + 5]
 set ytics 2
-set key top left Left reverse samplen 2 spacing 1.1 font ",7"
-set label 1 "numbers: the level {/Helvetica-Oblique N_p}" at graph 0.98, graph 0.04 right font ",7"
+set key top left Left reverse samplen 2 spacing 1.1 font ",8"
+set label 1 "numbers: the level {/Helvetica-Oblique N_p}" at graph 0.03, graph 0.66 left font ",8"
 plot DATA using c_m:c_pm with linespoints lt 1 dt (6,3) pt 0 lw 1 title "{/Helvetica-Oblique p_m} (a priori, Eq. 34)", \
      DATA using c_m:(yes(c_ok_mid, c_pe_mid)) with points lt 6 pt 7 ps 0.8 title "ψ(1/2), obtained (within u + d)", \
      DATA using c_m:(no(c_ok_mid, c_pe_mid)) with points lt 6 pt 2 ps 0.9 title "ψ(1/2), not obtained", \
@@ -59,9 +59,9 @@ plot DATA using c_m:c_pm with linespoints lt 1 dt (6,3) pt 0 lw 1 title "{/Helve
      DATA using c_m:(no(c_ok_mean, c_pe_mean)) with points lt 5 pt 1 ps 0.9 title "ψ_{mean}, not obtained", \
      DATA using c_m:c_px_mean with points lt 5 pt 4 ps 1.4 title "ψ_{mean}, exact arithmetic", \
      DATA using (column(c_m) - 0.15):(column(c_pe_mid) + 1.0):(sprintf("%d", column(c_np_mid))) \
-          with labels font ",6" tc lt 6 notitle, \
+          with labels font ",8" tc lt 6 notitle, \
      DATA using (column(c_m) + 0.15):(column(c_pe_mean) - 1.0):(sprintf("%d", column(c_np_mean))) \
-          with labels font ",6" tc lt 5 notitle
+          with labels font ",8" tc lt 5 notitle
 unset label 1
 set title "(b) departure from p_m, with each cell's band u + d"
 set ylabel "{/Helvetica-Oblique p}_E - {/Helvetica-Oblique p_m}"

@@ -23,19 +23,27 @@ set output OUT
 # "index ratio" pairs, the index counting sequences, not rows (a sequence has one or two rows).
 AWK_METHOD = AWK_HEADER . \
     '/^#/ || NF == 0 { next } $c["sequence"] != last { n++; last = $c["sequence"] } ' . \
-    '$c["method"] == method && (outcome == "" || $c["outcome"] == outcome) { print n, (outcome == "" ? $c["ratio"] : 1e-48) }'
-rows(method, outcome) = sprintf("< awk -v method=%s -v outcome='%s' '%s' '%s'", method, outcome, AWK_METHOD, TABLE)
+    '$c["method"] == method && (outcome == "" || $c["outcome"] == outcome) { print n, (outcome == "" ? $c["ratio"] : floor * 3) }'
+# The axis stops at YMIN: a ratio below it (one --lsq outlier) is drawn on the bottom edge as a
+# down-pointing triangle with its value, so that it does not set the scale for all the others.
+YMIN = 1e-12
+rows(method, outcome) = sprintf("< awk -v floor=%g -v method=%s -v outcome='%s' '%s' '%s'", YMIN, method, outcome, AWK_METHOD, TABLE)
+clip(y) = (y < YMIN) ? NaN : y
+below(y) = (y < YMIN) ? YMIN * 1.6 : NaN
 COUNT = int(system(sprintf("awk '%s /^#/ || NF == 0 { next } $c[\"sequence\"] != last { n++; last = $c[\"sequence\"] } END { print n }' '%s'", AWK_HEADER, TABLE)))
 
 set logscale y
 set format y "10^{%T}"
-set yrange [1e-50:10]
+set yrange [YMIN:10]
 set xrange [0:COUNT + 1]
 set xlabel "sequence (rows of rre/coverage/coverage.txt)"
 set ylabel "|E| / U"
 set key center right box opaque
 set arrow from 0, 1 to COUNT + 1, 1 nohead lc rgb "#B2182B" lw 1
 set label "|E| = U" at 1, 2 tc rgb "#B2182B"
-plot rows("best", "") using 1:2 with points lt 6 pt 7 ps 0.7 title "rre --best", \
-     rows("lsq", "") using 1:2 with points lt 2 pt 4 ps 0.7 title "rre --lsq", \
+plot rows("best", "") using 1:(clip($2)) with points lt 6 pt 7 ps 0.7 title "rre --best", \
+     rows("lsq", "") using 1:(clip($2)) with points lt 2 pt 4 ps 0.7 title "rre --lsq", \
+     rows("best", "") using 1:(below($2)) with points lt 6 pt 11 ps 1.1 notitle, \
+     rows("lsq", "") using 1:(below($2)) with points lt 2 pt 11 ps 1.1 title "below the axis (value beside it)", \
+     rows("lsq", "") using 1:(below($2) * 4):($2 < YMIN ? sprintf("%.0e", $2) : "") with labels font ",8" notitle, \
      rows("best", "abstained") using 1:2 with points lt 9 pt 2 ps 0.8 title "--best abstains"

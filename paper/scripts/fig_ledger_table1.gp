@@ -12,7 +12,7 @@ if (ARGC != 2) { print "usage: gnuplot -c ".SCRIPT." DATA OUT"; exit status 2 }
 DATA = ARG1
 OUT = ARG2
 W = 17
-H = 10
+H = 11
 here(s, i) = (i < 1) ? "" : (s[i:i] eq "/" ? s[1:i] : here(s, i - 1))
 load here(ARG0, strlen(ARG0))."figlib.gp"
 
@@ -50,5 +50,5 @@ level_label(g) = sprintf("%d", 8 * 2**(g - 1))
 factor(c) = (column(c_code) == 0) ? "" : strcol(c)
 plot DATA using c_m:c_g:(0.48):(0.48):(column(c_code) + 101):ytic(level_label(column(c_g))) \
           with boxxyerror lc variable notitle, \
-     DATA using c_m:c_g:(factor(c_factor)) with labels font ",6" notitle, \
+     DATA using c_m:c_g:(factor(c_factor)) with labels font ",8" notitle, \
      for [k=0:5] NaN with boxes lt (101 + k) title word("reproduced paper-roundoff our-roundoff both-roundoff misprint differs", k + 1)

@@ -48,7 +48,7 @@ do for [c=1:3] {
     set mytics 1
     set xlabel "{/Helvetica-Oblique h}"
     set ylabel "min_{/Helvetica-Oblique m} |{/Helvetica-Oblique E}|"
-    set key bottom left Left reverse samplen 2 spacing 0.9 font ",7"
+    set key bottom left Left reverse samplen 2 spacing 0.9 font ",8"
     # Only the precisions the file has (case III has no 50-digit run).
     cmd = ""
     do for [i=1:5] {
@@ -71,7 +71,7 @@ do for [c=1:3] {
     set mytics 2
     set xlabel "{/Helvetica-Oblique p_m} = 2 + 2{/Helvetica-Oblique m}"
     set ylabel "{/Helvetica-Oblique p_E}"
-    set key top left Left reverse samplen 2 spacing 0.9 font ",7"
+    set key top left Left reverse samplen 2 spacing 0.9 font ",8"
     # Points only, each precision shifted a little along x so that coinciding orders stay visible.
     cmd = "x with lines lc rgb '#AAAAAA' dt (2,2) notitle"
     do for [i=1:5] {

@@ -51,7 +51,7 @@ do for [panel=1:2] {
         set title "(b) near the diagonal"
         set xrange [1e-34:1e-25]
         set xtics 1e-34, 10, 1e-25
-        set key bottom right Left reverse samplen 1.5 spacing 1.1 font ",7" box opaque
+        set key bottom right Left reverse samplen 1.5 spacing 1.1 font ",8" box opaque
     }
     set yrange [1e-34:1e-25]
     set ytics 1e-34, 10, 1e-25

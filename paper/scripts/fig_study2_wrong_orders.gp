@@ -22,7 +22,8 @@ problem = require(LEVEL, "label m abs_error p_U diagnosis")
 if (strlen(problem) > 0) { print SCRIPT.": error: ".problem; exit status 1 }
 problem = require(LEVEL, "Np")
 if (strlen(problem) > 0) { print SCRIPT.": error: ".problem; exit status 1 }
-NP = system(sprintf("awk '!/^#/ && NF { print $%d; exit }' '%s'", colnum(LEVEL, "Np"), LEVEL))
+# the first data row's Np (the line after the header)
+NP = system(sprintf("awk '!/^#/ && NF && seen++ { print $%d; exit }' '%s'", colnum(LEVEL, "Np"), LEVEL))
 set output OUT
 
 # Rows of one label (and, optionally, one diagnosis): columns x and y by name. A selection without
@@ -49,7 +50,7 @@ set mytics 1
 set xtics 0, 1, 9
 set xlabel "{/Helvetica-Oblique m}"
 set ylabel "|{/Helvetica-Oblique E}|"
-set key top right Left reverse samplen 2 spacing 1.0 font ",7"
+set key top right Left reverse samplen 2 spacing 1.0 font ",8"
 plot for [i=1:4] pick(word(LABELS, i), "", "m", "abs_error") using 1:($2 > 0 ? $2 : NaN) \
         with linespoints lt style(i) title name(i), \
      for [i=1:4] pick(word(LABELS, i), "non-asymptotic", "m", "abs_error") using 1:2 \
@@ -65,7 +66,7 @@ set mytics 2
 set xrange [-0.5:8.5]
 set xtics 0, 1, 8
 set ylabel "order"
-set key top left Left reverse samplen 2 spacing 1.0 font ",7"
+set key top left Left reverse samplen 2 spacing 1.0 font ",8"
 plot for [i=3:4] pick(word(LABELS, i), "", "m", "p_U") using 1:2 with points lt style(i) pt 7 ps 0.8 \
         title sprintf("p_U, %s", name(i)), \
      for [i=3:4] pick(word(LABELS, i), "non-asymptotic", "m", "p_U") using 1:2 \

@@ -61,7 +61,7 @@ set xrange [3e-5:0.2]
 set yrange [1e-10:0.1]
 set xlabel "{/Helvetica-Oblique h}"
 set ylabel "|{/Helvetica-Oblique E}|"
-set key bottom left Left reverse samplen 2 spacing 1.0 font ",7"
+set key at graph 0.02, graph 0.55 left top Left reverse samplen 2 spacing 1.0 font ",8"  # between the A = 0 line and the others
 plot for [i=1:4] pick(COLUMN0, word(LABELS, i), "Np", "abs_error") using (1.0/$1):2 \
     with linespoints lt style(i) title name(i)
 # (b) p_U, m = 0
@@ -72,7 +72,7 @@ set format y "%g"
 set yrange [-4:6]
 set ytics -4, 1, 6
 set ylabel "{/Helvetica-Oblique p_U}"
-set key bottom right Left reverse samplen 2 spacing 1.0 font ",7"
+set key inside bottom right Left reverse samplen 2 spacing 1.0 font ",8"
 plot 2 with lines lc rgb "#AAAAAA" dt (2,2) title "p_m = 2", \
      for [i=1:4] pick(COLUMN0, word(LABELS, i), "Np", "p_U") using (1.0/$1):2 with linespoints lt style(i) title name(i)
 # (c), (d) diagnosis maps
@@ -91,7 +91,7 @@ do for [panel=1:2] {
     set ytics 0, 2, 13
     set xlabel "{/Helvetica-Oblique N_p}"
     set ylabel "{/Helvetica-Oblique m}"
-    set key outside right top vertical Left reverse samplen 1 spacing 1.0 font ",7"
+    set key outside right top vertical Left reverse samplen 1 spacing 1.0 font ",8"
     plot diagnoses(f) using 1:2:3 with points pt 5 ps 0.9 lc rgb variable notitle, \
          for [i=1:6] NaN with points pt 5 ps 0.9 lc rgb word(DIAG_RGB, i) title word(DIAG_NAMES, i)
 }

@@ -56,7 +56,7 @@ set xrange [3e-5:0.2]
 set yrange [1e-10:0.1]
 set xlabel "{/Helvetica-Oblique dx}"
 set ylabel "|{/Helvetica-Oblique E}|"
-set key bottom right Left reverse samplen 2 spacing 1.0 font ",7"
+set key bottom right Left reverse samplen 2 spacing 1.0 font ",8"
 plot for [i=1:6] pick(COLUMN0, word(LABELS, i), "Np", "abs_error") using (1.0/$1):2 \
     with linespoints lt style(i) title name(i)
 
@@ -67,7 +67,7 @@ set format y "%g"
 set yrange [0:3]
 set ytics 0, 0.5, 3
 set ylabel "{/Helvetica-Oblique p_U}"
-set key bottom right Left reverse samplen 2 spacing 1.0 font ",7"
+set key bottom right Left reverse samplen 2 spacing 1.0 font ",8"
 plot 2 with lines lc rgb "#AAAAAA" dt (2,2) title "p_m = 2", \
      for [i=1:6] pick(COLUMN0, word(LABELS, i), "Np", "p_U") using (1.0/$1):2 with linespoints lt style(i) title name(i)
 
@@ -82,7 +82,7 @@ set autoscale y
 set ytics autofreq
 set xlabel "{/Helvetica-Oblique x}"
 set ylabel "(ψ − Ψ) / {/Helvetica-Oblique dx}"
-set key bottom left Left reverse samplen 2 spacing 1.0 font ",7"
+set key bottom left Left reverse samplen 2 spacing 1.0 font ",8"
 plot for [i=1:3] field(word(FIELDS, i)) using 1:2 with linespoints lt (i + 1) ps 0.4 \
     title sprintf("N_p = %d", points(word(FIELDS, i)))
 unset multiplot

@@ -57,7 +57,7 @@ do for [panel=1:2] {
     set yrange [1e-12:1e-3]
     set xlabel "{/Helvetica-Oblique h}"
     set ylabel "|{/Helvetica-Oblique E}|"
-    set key bottom right Left reverse samplen 2 spacing 1.0 font ",7"
+    set key bottom right Left reverse samplen 2 spacing 1.0 font ",8"
     plot for [m=0:3] sel(f, m, "h", "abs_error") using 1:($2 > 0 ? $2 : NaN) with linespoints lt (m + 1) \
             title sprintf("{/Helvetica-Oblique m} = %d", m), \
          floor with lines lc rgb "#666666" dt (4,2) title "CN's temporal error at this dt"
@@ -69,7 +69,7 @@ set yrange [-0.5:5]
 set ytics 0, 1, 5
 set xrange [3e-4:0.2]
 set ylabel "order"
-set key bottom left Left reverse samplen 2 spacing 1.0 font ",7"
+set key at graph 0.02, graph 0.68 left top Left reverse samplen 2 spacing 1.0 font ",8"  # between the orders near 4 and 0
 plot sel(D64, 1, "h", "p_U") using 1:2 with linespoints lt 5 pt 6 title "p_U, dt = 1/64", \
      sel(D64, 1, "h", "p_E") using 1:2 with linespoints lt 5 pt 7 dt (4,2) title "p_E, dt = 1/64", \
      sel(D1024, 1, "h", "p_U") using 1:2 with linespoints lt 6 pt 4 title "p_U, dt = 1/1024", \
@@ -84,7 +84,7 @@ set yrange [-0.5:8.5]
 set ytics 0, 2, 8
 set xlabel "{/Helvetica-Oblique N_p}"
 set ylabel "{/Helvetica-Oblique m}"
-set key top left Left reverse samplen 1 spacing 1.0 font ",7" box opaque
+set key inside top left Left reverse samplen 1 spacing 1.0 font ",8" box opaque
 plot diagnoses(D64) using 1:2:3 with points pt 5 ps 0.9 lc rgb variable notitle, \
      for [i=1:6] NaN with points pt 5 ps 0.9 lc rgb word(DIAG_RGB, i) title word(DIAG_NAMES, i)
 unset multiplot

@@ -44,7 +44,7 @@ do for [panel=1:2] {
     set ytics 1e-20, 1e4, 1
     set xlabel "{/Helvetica-Oblique h}"
     set ylabel "|{/Helvetica-Oblique E}|"
-    set key bottom right Left reverse samplen 2 spacing 1.0 font ",7"
+    set key bottom right Left reverse samplen 2 spacing 1.0 font ",8"
     plot for [m=0:2] sel(f, m, "h", "abs_error") using 1:($2 > 0 ? $2 : NaN) with lines lt (m + 1) \
             title sprintf("{/Helvetica-Oblique m} = %d", m), \
          for [m=0:2] sel(f, m, "h", "error") using 1:($2 > 0 ? $2 : NaN) with points lt (m + 1) pt 7 ps 0.6 notitle, \
@@ -66,7 +66,7 @@ do for [panel=1:2] {
     set ytics 0, 2, 8
     set xlabel "{/Helvetica-Oblique N_p}"
     set ylabel "{/Helvetica-Oblique m}"
-    set key top left Left reverse samplen 1 spacing 1.0 font ",7" box opaque
+    set key top left Left reverse samplen 1 spacing 1.0 font ",8" box opaque
     plot diagnoses(f) using 1:2:3 with points pt 5 ps 0.9 lc rgb variable notitle, \
          for [i=1:6] NaN with points pt 5 ps 0.9 lc rgb word(DIAG_RGB, i) title word(DIAG_NAMES, i)
 }
