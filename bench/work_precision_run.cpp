@@ -325,9 +325,11 @@ std::string report_tex(const WorkPrecisionOptions& options, const std::vector<Se
         for (const Series& s : all) present = present || s.case_number == c;
         if (!present) continue;  // no run of this case, no chart
         tex << "\\PaperFigure{fig_work_precision_case" << c << "}{Work against precision, case~" << sph::heat_case_name(c)
-            << ": $|E|$ of $\\psi(1/2)$ against CPU seconds, one colour per precision; dashed with open symbols: plain "
-               "refinement ($m = 0$), one point per level; solid with filled symbols: the RRE frontier (known "
-               "orders, Eq.~33). Data: \\texttt{data/timing/work\\_precision.txt} (machine-dependent).}{0.8\\textwidth}\n";
+            << ": $|E|$ of (a) $\\psi(1/2)$ and (b) $\\psi_{\\text{mean}}$ against CPU seconds, one colour per precision; "
+               "dashed with open symbols: plain refinement ($m = 0$), one point per level; solid with filled symbols: "
+               "the RRE frontier (known orders, Eq.~33); grey: the targets of Table~\\ref{tab:work-precision}; the "
+               "axis stops at $10^{-34}$. Data: \\texttt{data/timing/work\\_precision.txt} "
+               "(machine-dependent).}{\\textwidth}\n";
     }
     tex << "\n\\begin{table}[htbp]\\centering\\footnotesize\n"
         << "\\caption{CPU seconds to reach $|E| \\le$ target without RRE (plain refinement, $m = 0$) and with RRE "

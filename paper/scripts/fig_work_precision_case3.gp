@@ -11,7 +11,7 @@ if (ARGC != 2) { print "usage: gnuplot -c ".SCRIPT." DATA OUT"; exit status 2 }
 DATA = ARG1
 OUT = ARG2
 CASE = "III"
-W = 14
+W = 17
 H = 8.5
 here(s, i) = (i < 1) ? "" : (s[i:i] eq "/" ? s[1:i] : here(s, i - 1))
 load here(ARG0, strlen(ARG0))."figlib.gp"

@@ -13,7 +13,8 @@
 // --rre-timing: the work_precision program's per-level RRE times (columns case precision Np
 // cpu_rre_s): the RRE of psi(1/2) and psi_mean over the levels up to Np, by the rre library
 // in-process; its case I, float128 rows are used. Without it the RRE column is NA, and says why.
-// Both files' comment lines (machine, load, repeat rule) are copied into the table's comments.
+// Both files' comment lines (machine, load, repeat rule) are copied into the text twin's comments; the
+// LaTeX table keeps the machine line and points to the twin.
 // It never invents a number.
 #include <map>
 #include <string>
@@ -126,11 +127,17 @@ int body(const std::vector<std::string>& arguments) {
         comments.push_back("cpu_rre NA: no RRE timing given (--rre-timing, the work_precision program's output)");
         notes.push_back("RRE times not given: NA.");
     }
+    // The runs' own header lines (commands, CPU, load) go to the text twin in full; the LaTeX
+    // table keeps the machine line and points to the twin for the rest.
+    std::string machine;
     for (const levels::LevelsTable* t : {&table, static_cast<const levels::LevelsTable*>(&rre_table)})
         for (const auto& line : t->comments) {
             comments.push_back("timing: " + trimmed(line));
-            notes.push_back(report::latex_escape(trimmed(line)));
+            if (machine.empty() && trimmed(line).rfind("CPU:", 0) == 0) machine = trimmed(line);
         }
+    if (!machine.empty()) notes.push_back(report::latex_escape(machine) + ".");
+    notes.push_back("Machine-dependent. The runs' commands and timing method: the header of the text twin, "
+                    "\\texttt{" + report::latex_escape(files.txt) + "}.");
     report::TextTable twin(provenance, {"N_t", "h", "cpu_psi", "cpu_psi_mean", "cpu_rre"});
     twin.comments(comments);
     for (const auto& row : rows) twin.row(row);
