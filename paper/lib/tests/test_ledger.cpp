@@ -87,7 +87,7 @@ TEST_CASE("ledger: the paper's own p_E of case III at Np = 2048, m = 7 is its ro
     CHECK(found);
 }
 
-TEST_CASE("ledger: the order-16 lines are not 'differs'; T5.III's error is the paper's round-off", "[report][ledger]") {
+TEST_CASE("ledger: the order-16 lines are not 'differs', and T5.III's error is the paper's round-off", "[report][ledger]") {
     for (const char* id : {"A.order.highest", "C.unsteady.order", "T4.III.mid.p_E.k7", "T4.III.mid.p_E",
                            "T4.III.mean.p_E.k7", "T4.III.mean.p_E"})
         CHECK(line(id).verdict != report::Verdict::differs);

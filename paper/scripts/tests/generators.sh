@@ -36,7 +36,9 @@ run_all() {  # $1: output directory
     --exact-rre III:mid:known=data/reference/rre/case3_mid_known.txt --exact-rre III:mean:known=data/reference/rre/case3_mean_known.txt \
     --levels III=data/solver/case3_cubic.txt --exact-levels III=data/reference/case3.txt -o "$T/fig15_best_orders.txt" || return 1
   "$BIN/ledger" --paper paper/paper_values.txt "${ALL[@]}" "${LEV[@]}" --txt "$T/ledger.txt" --tex "$T/ledger.tex" \
-    --summary "$T/ledger_summary.tex" --grid "$T/fig_ledger_table1.txt" || return 1
+    --sets-tex "$T/ledger_sets.tex" --summary "$T/ledger_summary.tex" --grid "$T/fig_ledger_table1.txt" \
+    --sensitivity "$T/ledger_sensitivity.txt" --sensitivity-tex "$T/ledger_sensitivity.tex" \
+    --paper-orders "$T/paper_orders.txt" --paper-orders-tex "$T/paper_orders.tex" || return 1
   local NUM=()
   for n in $(grep -v '^[[:space:]]*#' paper/numbers_spec.txt | grep -o 'data:[^ ]*\|tables:[^ ]*' | sort -u); do
     case $n in data:*) NUM+=(--input "$n=data/${n#data:}");; tables:*) NUM+=(--input "$n=$T/${n#tables:}");; esac
@@ -51,7 +53,8 @@ run_all "$work/out" || fail "a generator failed on the second run"
 for f in "$work"/a/*; do
   cmp -s "$f" "$work/out/$(basename "$f")" || fail "$(basename "$f") differs between two runs"
 done
-for f in table1.tex table3.tex table4.tex table5.tex ledger.tex ledger_summary.tex numbers.tex; do
+for f in table1.tex table3.tex table4.tex table5.tex ledger.tex ledger_sets.tex ledger_summary.tex ledger_sensitivity.tex \
+         paper_orders.tex numbers.tex; do
   [ -s "$work/a/$f" ] || fail "$f is empty"
 done
 
