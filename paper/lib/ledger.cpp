@@ -898,7 +898,7 @@ std::string ledger_sets_latex(const std::vector<LedgerLine>& lines, const std::s
     out += "\\begin{table}[htbp]\\centering\n\\caption{The ledger of Tables~3 and~4: each set as the paper prints it, "
            "ours, the exact-arithmetic set over the same levels, the set a binary128 computation with our round-off "
            "resolves, the set's verdict and its elements' verdicts in order (" + legend + ").}\\label{tab:ledger-sets}\n";
-    out += "{\\scriptsize\n\\begin{tabular}{lllllll}\n\\toprule\nSet & Paper & Ours & Exact & Resolved & Verdict & Elements "
+    out += "{\\scriptsize\\setlength{\\tabcolsep}{3pt}\n\\resizebox{\\textwidth}{!}{\\begin{tabular}{@{}lllllll@{}}\n\\toprule\nSet & Paper & Ours & Exact & Resolved & Verdict & Elements "
            "\\\\\n\\midrule\n";
     std::map<std::string, std::string> elements;  // set id -> its elements' codes, in order
     for (const auto& l : lines)
@@ -908,7 +908,7 @@ std::string ledger_sets_latex(const std::vector<LedgerLine>& lines, const std::s
             out += "\\texttt{" + report::latex_escape(l.id) + "} & " + tex_number(l.paper) + " & " + tex_number(l.ours) +
                    " & " + tex_number(l.exact) + " & " + tex_number(l.resolved) + " & " + report::verdict_name(l.verdict) + " & \\texttt{" +
                    elements[l.id] + "} \\\\\n";
-    out += "\\bottomrule\n\\end{tabular}\\par}\n\\end{table}\n\n";
+    out += "\\bottomrule\n\\end{tabular}}\\par}\n\\end{table}\n\n";
 
     return out;
 }
