@@ -72,6 +72,7 @@ std::string number_reason(Verdict v, const Line& l, Number bound, Number dep) {
         case Verdict::paper_roundoff: {
             const auto f = report::parse_decimal(l.ours_exact);
             const Number x = f ? report::to_long_double(*f) : 1;
+            // A factor of 2 or more: ours does not carry even the leading binary digit of the exact value.
             const bool far = x > 2 || x < Number(1) / 2;
             return "the paper departs from exact by more than our bound" + (p.empty() ? "" : " (" + p + ")") +
                    "; ours is within our bound " + sci(bound) + (o.empty() ? "" : " (" + o + ")") +
