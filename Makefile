@@ -369,14 +369,20 @@ $(TABLES)/fig15_best_orders.txt: $(BEST_ORDERS) $(call three_way_files,3,$(VARS)
 	$(BEST_ORDERS) $(call three_way_options,3,$(VARS),known) $(call levels_options,3) -o $@
 
 # The reproduction ledger: every number the paper prints, beside ours and the exact-arithmetic
-# value, with a verdict; in text, LaTeX, the report's summary and the Table 1 verdict grid.
-LEDGER_OUTPUTS := $(TABLES)/ledger.txt $(TABLES)/ledger.tex $(TABLES)/ledger_summary.tex $(TABLES)/fig_ledger_table1.txt
+# value, with a verdict; in text, LaTeX, the report's summary and the Table 1 verdict grid; each set's
+# verdict at fixed tolerances; the paper's own p_E from its printed errors.
+LEDGER_OUTPUTS := $(TABLES)/ledger.txt $(TABLES)/ledger.tex $(TABLES)/ledger_sets.tex $(TABLES)/ledger_summary.tex \
+                  $(TABLES)/fig_ledger_table1.txt \
+                  $(TABLES)/ledger_sensitivity.txt $(TABLES)/ledger_sensitivity.tex $(TABLES)/paper_orders.txt \
+                  $(TABLES)/paper_orders.tex
 $(LEDGER_OUTPUTS) &: $(LEDGER) paper/paper_values.txt $(call three_way_files,$(CASES),$(VARS),$(ORDERS)) \
                      $(call levels_files,$(CASES))
 	@mkdir -p $(@D)
 	$(LEDGER) --paper paper/paper_values.txt $(call three_way_options,$(CASES),$(VARS),$(ORDERS)) \
-	  $(call levels_options,$(CASES)) --txt $(TABLES)/ledger.txt --tex $(TABLES)/ledger.tex \
-	  --summary $(TABLES)/ledger_summary.tex --grid $(TABLES)/fig_ledger_table1.txt
+	  $(call levels_options,$(CASES)) --txt $(TABLES)/ledger.txt --tex $(TABLES)/ledger.tex --sets-tex $(TABLES)/ledger_sets.tex \
+	  --summary $(TABLES)/ledger_summary.tex --grid $(TABLES)/fig_ledger_table1.txt \
+	  --sensitivity $(TABLES)/ledger_sensitivity.txt --sensitivity-tex $(TABLES)/ledger_sensitivity.tex \
+	  --paper-orders $(TABLES)/paper_orders.txt --paper-orders-tex $(TABLES)/paper_orders.tex
 
 # The GSL cross-checks (double precision, independent of our numerics): the program exits 1 when a
 # check fails, after writing the table whose FAIL rows say which.
@@ -690,7 +696,9 @@ FIG_ORDERS := fig04_case1_mid_orders fig06_case2_mid_orders fig08_case3_mid_orde
 fig_rre = $(call rre_file,$(patsubst case%,%,$(word 2,$(subst _, ,$(1)))),$(word 3,$(subst _, ,$(1))),$(2))
 $(foreach f,$(FIG_ERROR),$(eval FIGURE_LIBS_$(f) := $(SCRIPTS)/errorplot.gp))
 $(foreach f,$(FIG_ORDERS),$(eval FIGURE_LIBS_$(f) := $(SCRIPTS)/ordersplot.gp))
-$(foreach f,$(FIG_ERROR),$(eval $(call figure,$(f),$(call fig_rre,$(f),known))))
+$(foreach f,$(filter-out fig03_case1_mid_error,$(FIG_ERROR)),$(eval $(call figure,$(f),$(call fig_rre,$(f),known))))
+# Fig. 3 draws the paper's own Table 1 values over ours.
+$(eval $(call figure,fig03_case1_mid_error,$(call fig_rre,fig03_case1_mid_error,known) $(TABLES)/fig_ledger_table1.txt))
 $(foreach f,$(FIG_ORDERS),$(eval $(call figure,$(f),$(call fig_rre,$(f),apparent) $(call fig_rre,$(f),known))))
 $(eval $(call figure,fig15_case3_best_orders,$(TABLES)/fig15_best_orders.txt))
 $(eval $(call figure,fig_ledger_table1,$(TABLES)/fig_ledger_table1.txt))
@@ -810,7 +818,7 @@ check-loaders: check-regen | $(DEPS)
 # README.md quotes generated files verbatim between marker lines (paper/scripts/readme_quotes.sh
 # says which lines); the quotes must match the committed files, which check-regen compares.
 README_QUOTES := $(TABLES)/headline.txt $(TABLES)/table4.txt $(TABLES)/table5.txt $(TABLES)/ledger.txt \
-                 $(DATA)/examples/heun_logistic_best.txt
+                 $(TABLES)/ledger_sensitivity.txt $(TABLES)/paper_orders.txt $(DATA)/examples/heun_logistic_best.txt
 check-readme:
 	bash $(SCRIPTS)/readme_quotes.sh check README.md
 

@@ -35,7 +35,7 @@ report::TextTable triangles_table(const std::string& provenance, const std::vect
     report::TextTable w(provenance, {"key", "value"});
     w.comment("onset: the first cell diagnosed roundoff (by level, then m); floor: the smallest |E| among cells "
               "diagnosed ok; order: the highest order the one criterion obtains from p_E, with the cell that decided it:");
-    for (const auto& line : report::criterion_text(report::OrderCriterion{})) w.comment("  " + line);
+    for (const auto& line : report::criterion_text(report::fixed_tolerance(report::Number(1) / 10))) w.comment("  " + line);
     for (const auto& l : triangles) {
         const Triangle& t = l.triangle;
         const std::string& k = l.label;
