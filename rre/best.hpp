@@ -9,9 +9,11 @@
 //    Roache's factor for a confirmed order, widened as p_U falls below p_ref) or has a single
 //    difference (the same with 3, Roache's factor for an order seen once);
 //  - a pre-asymptotic cell: non-asymptotic with p_ref/2 <= p_U <= 2 p_ref (within the order
-//    tolerance), whose departure |p_U - p_ref| does not grow under refinement (the coarser
-//    neighbour departs at least as far, or has a single difference; after an ok neighbour a
-//    departure is a late term). F_s = FS(P) max(1, (r(p_ref)-1)/(r(p_U)-1)): Xing and Stern's
+//    tolerance), whose departure |p_U - p_ref| is seen not to grow under refinement (the coarser
+//    neighbour is non-asymptotic and departs at least as far; a coarser cell with a single
+//    difference shows no trend, and after an ok one a departure is a late term), and whose
+//    column extends an ok one (cells (g, m-1) and (g-1, m-1), whose step made V[g][m], both ok:
+//    no two unconfirmed columns in a row). F_s = FS(P) max(1, (r(p_ref)-1)/(r(p_U)-1)): Xing and Stern's
 //    factor of safety (pre_asymptotic_safety), which grows with the departure of P = p_U/p_ref
 //    from 1, on the larger of the Richardson estimates with p_U and with p_ref (Xing and Stern
 //    apply it to the one with p_U; an order above the nominal one is not trusted to shrink U).
@@ -182,17 +184,22 @@ BestEstimate<Real> best_estimate(const Triangle<Real>& t, const Settings<Real>& 
                 else if (!single)
                     continue;
             } else if (cell.diagnosis == Diagnosis::non_asymptotic) {
-                // Pre-asymptotic: a moderate departure that does not grow under refinement (the
-                // coarser cell departs at least as far, or has a single difference). An order that
-                // departs after an ok cell is a term appearing late, not a cell entering the range.
+                // Pre-asymptotic: a moderate departure seen to shrink under refinement (the coarser
+                // cell departs at least as far). A departure seen once (a coarser cell with a
+                // single difference) shows no trend; one that follows an ok cell is a term
+                // appearing late, not a cell entering the asymptotic range.
                 if (!detail::moderate_departure(*cell.p_U, *p_ref, settings.order_tolerance)) continue;
                 const Real departure = abs(*cell.p_U - *p_ref);
-                if (neighbour == Diagnosis::non_asymptotic) {
-                    const std::optional<Real> coarse_ref = detail::reference_order(t, settings, g - 1, m);
-                    if (!coarse.p_U || !coarse_ref || abs(*coarse.p_U - *coarse_ref) < departure) continue;
-                } else if (!single) {
+                if (neighbour != Diagnosis::non_asymptotic) continue;
+                // The column it extends must be confirmed: the step that made V[g][m] removed the
+                // order p_{m-1} from V[g][m-1] and V[g-1][m-1], which must both be ok. Two
+                // unconfirmed columns in a row compound their departures, and a last level's own
+                // round-off, which no difference shows, hides in the second.
+                if (m > 0 && (t.cells[g][m - 1].diagnosis != Diagnosis::ok ||
+                              !detail::cell_exists(t, g - 1, m - 1) || t.cells[g - 1][m - 1].diagnosis != Diagnosis::ok))
                     continue;
-                }
+                const std::optional<Real> coarse_ref = detail::reference_order(t, settings, g - 1, m);
+                if (!coarse.p_U || !coarse_ref || abs(*coarse.p_U - *coarse_ref) < departure) continue;
                 pre_asymptotic = true;
             } else {
                 continue;

@@ -51,7 +51,7 @@ std::string write_best(const Options& options, const levels::LevelsTable& table,
     writer.comment("uncertainty = F_s error_estimate + noise; error_estimate = |V[g][m] - V[g-1][m]| / (r(p_m) - 1); "
                    "ok cells: F_s = F_0 max(1, (r(p_m) - 1) / (r(p_U) - 1)), F_0 = 1.25 when the coarser cell is ok too, 3 "
                    "when it has a single difference; non-asymptotic cells with p_m/2 <= p_U <= 2 p_m (within the order tolerance) and a "
-                   "departure that does not grow: F_s = FS(P) max(1, (r(p_m) - 1) / (r(p_U) - 1)), FS = 2.45 - 0.85 P (P <= 1), "
+                   "departure that does not grow, next to an ok column: F_s = FS(P) max(1, (r(p_m) - 1) / (r(p_U) - 1)), FS = 2.45 - 0.85 P (P <= 1), "
                    "16.4 P - 14.8 (P > 1) (Xing and Stern 2010); a candidate a finer value of its column contradicts "
                    "(further than U) is dropped; else a constant sequence gives its finest value with U from the noise, "
                    "two or three levels a two-level estimate (F_s = 3); abstain when none qualifies");

@@ -209,6 +209,19 @@ TEST_CASE("rre --best widens pre-asymptotic cells instead of dropping them: case
             CHECK(o.uncertainty <= float128(finest == 11 ? "1e-28" : "1e-30"));
         }
     }
+    // A round-off that only the last level carries, as a binary128 solver's on N_p = 8 .. 4096
+    // (data/solver/case3_cubic.txt differs from the exact discrete solution data/reference/case3.txt
+    // by 1.1e-35 at N_p = 2048 and 9.3e-34 at 4096): no difference can show it, and a second
+    // unconfirmed column would hide it in an uncertainty of 4e-35. It must still bound.
+    Levels l = closed_form(3, 12);
+    l.mid.back() += real100("9.3e-34");
+    l.mean.back() += real100("5.9e-34");
+    for (const Outcome& o : best_of("", levels_text<float128>(l, false))) {
+        INFO("last-level round-off, " << o.var << ": N_p = " << o.np << ", m = " << o.m << ", " << o.diagnosis << ", U "
+                                      << levels::format_real(o.uncertainty) << ", |E| "
+                                      << levels::format_real(o.abs_error));
+        CHECK(o.abs_error <= o.uncertainty);
+    }
 }
 
 TEST_CASE("rre --best writes one row per variable with the documented columns", "[best]") {
