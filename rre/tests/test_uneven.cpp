@@ -80,7 +80,7 @@ TEST_CASE("uneven ratios: exact data are never read as noise, and --best bounds 
     CHECK(c.abs_error <= c.uncertainty);
 }
 
-TEST_CASE("--gci weighs each difference by its step: a convergent uneven triplet is monotone", "[uneven]") {
+TEST_CASE("rre --gci weighs each difference by its step: a convergent uneven triplet is monotone", "[uneven]") {
     // Central differences of e^x at 0, (e^h - e^-h)/(2h) = sinh(h)/h, on N = 10, 12, 20: |eps21| >
     // |eps32| because r21 = 5/3 > r32 = 6/5, yet the data converge. The order solves
     // eps32/eps21 = r21^p (r32^p - 1)/(r21^p - 1); found here by bisection in double on [1, 3],
@@ -105,7 +105,7 @@ TEST_CASE("--gci weighs each difference by its step: a convergent uneven triplet
     CHECK(t.column<float128>("GCI_fine21_abs")[0] >= abs(t.column<float128>("E1")[0]));
 }
 
-TEST_CASE("--best guards against a low-order term that appears late", "[uneven]") {
+TEST_CASE("rre --best guards against a low-order term that appears late", "[uneven]") {
     // v = 1 + h^2 + c h^(1/2) on h = 2^-1 .. 2^-12: the coarse levels show order 2, the finest
     // ones the h^(1/2) term. For every c the estimate must bound |E| (limit 1) or abstain.
     std::vector<float128> h;
@@ -120,7 +120,7 @@ TEST_CASE("--best guards against a low-order term that appears late", "[uneven]"
     }
 }
 
-TEST_CASE("--orders apparent judges cells by the orders it measures: trapezoid rule of sqrt(x), cbrt(x)",
+TEST_CASE("rre --orders apparent judges cells by the orders it measures: trapezoid rule of sqrt(x), cbrt(x)",
           "[uneven]") {
     // The composite trapezoid rule for the integral of x^a over [0, 1] = 1/(1+a), a = 1/2 and 1/3,
     // errors of orders 1 + a, 2, ... (Navot): no default p0 fits them, and none is given.
@@ -153,7 +153,7 @@ TEST_CASE("a grid-independent sequence gives its value with U from the noise", "
     CHECK(u < 1000 * testing::epsilon<float128>() * 7 / 3);
 }
 
-TEST_CASE("--lsq --p0 takes the formal order, and three levels with it", "[uneven][lsq]") {
+TEST_CASE("rre --lsq --p0 takes the formal order, and three levels with it", "[uneven][lsq]") {
     // Composite Simpson rule for the integral of cos over [0, pi/2] = 1 (orders 4, 6, ...), N = 2 .. 256.
     const float128 pi = boost::math::constants::pi<float128>();
     std::vector<float128> h, v;
