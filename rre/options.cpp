@@ -31,11 +31,11 @@ const char* about =
     "Hoekstra (2014), with --p0 P its formal order (three levels then suffice). The spacing h may\n"
     "vary from level to level: every difference is weighed by the step it spans. --best takes ok\n"
     "cells (F_s 1.25 or 3, Roache) and pre-asymptotic ones (p_m/2 <= p_U <= 2 p_m, a departure\n"
-    "seen to shrink, next to an ok column: Xing and Stern's F_s), drops any that a finer level of its column\n"
-    "contradicts, gives a constant sequence its value with U from the noise and two or three\n"
-    "levels a two-level estimate (F_s = 3, labelled the weaker kind). Reads standard input when FILE is\n"
-    "absent or '-'; writes standard output unless -o FILE. Exit status: 0 success, 1 bad data\n"
-    "(FILE:LINE: problem), 2 bad command line.";
+    "seen to shrink, next to an ok column: Xing and Stern's F_s), drops any that a finer level\n"
+    "of its column contradicts, gives a constant sequence its value with U from the noise and\n"
+    "two or three levels a two-level estimate (F_s = 3, labelled the weaker kind). Reads\n"
+    "standard input when FILE is absent or '-'; writes standard output unless -o FILE. Exit\n"
+    "status: 0 success, 1 bad data (FILE:LINE: problem), 2 bad command line.";
 
 // Syntax check of a numeric option at parse time; its value is read in the working type by run().
 void check_number(const std::string& option, const std::string& text) {
