@@ -80,7 +80,8 @@ def path_exists(token, doc_dir, known):
     for c in candidates:
         if c.startswith("build/bin/"):
             return c[len("build/bin/"):] in known["programs"]
-    return any(git_ignored(c) for c in candidates if not c.startswith(".."))
+    # A build output folder need not exist yet: git ignores it as a folder (a trailing slash).
+    return any(git_ignored(c) or git_ignored(c + "/") for c in candidates if not c.startswith(".."))
 
 
 def main():
