@@ -183,7 +183,15 @@ to_full_device() {
 
 # capped KB: run the next expect or succeed under `ulimit -v KB` (a subshell, so the limit ends
 # with the run).
-capped() { runner=(bash -c "ulimit -v $1 && exec \"\$0\" \"\$@\""); }
+# AddressSanitizer reserves terabytes of address space at start, which no such limit allows: a
+# sanitizer build skips these cases.
+capped() {
+    if ldd "$bin" 2> /dev/null | grep -q 'libasan'; then
+        echo "SKIP [$prog $name]: an AddressSanitizer build cannot run under ulimit -v"
+        exit 77
+    fi
+    runner=(bash -c "ulimit -v $1 && exec \"\$0\" \"\$@\"")
+}
 
 # level_rows N DIGITS: a levels file body of N levels, h = 2^-g, v = 1 + h^2 + h^4/3 with DIGITS
 # significant digits (python's decimal module, 100-digit context).
