@@ -36,7 +36,7 @@ endif()
 
 # The interface format: levels files, exact number text, atomic output, error types.
 add_library(levels_format STATIC format/levels_file.cpp format/atomic_file.cpp format/latex_text.cpp
-            format/message_text.cpp format/decimal.cpp format/exact_precision.cpp)
+            format/message_text.cpp format/decimal.cpp format/exact_precision.cpp format/escape.cpp)
 target_include_directories(levels_format PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/format>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_library(MPFR_LIBRARY mpfr REQUIRED)

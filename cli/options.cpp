@@ -1,5 +1,6 @@
 #include "options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <functional>
 #include <iostream>
@@ -34,6 +35,42 @@ struct Options::State {
 namespace {
 
 std::string long_name_of(const std::string& names) { return names.substr(0, names.find(',')); }
+
+// Levenshtein distance, for the suggestion of an unknown option.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+// The declared long option nearest to `given` ("--order" -> "orders"): a prefix of it, or within
+// two edits (one for names of up to four letters); "" if none is that near.
+std::string nearest_option(const po::options_description& options, std::string given) {
+    while (!given.empty() && given.front() == '-') given.erase(given.begin());
+    given = given.substr(0, given.find('='));
+    if (given.empty()) return "";
+    std::string best;
+    std::size_t best_distance = given.size() <= 4 ? 2 : 3;
+    for (const auto& option : options.options()) {
+        const std::string name = option->long_name();
+        if (name.empty()) continue;
+        const std::size_t distance = name.rfind(given, 0) == 0 ? 0 : edit_distance(given, name);
+        if (distance < best_distance) {
+            best_distance = distance;
+            best = name;
+        }
+    }
+    return best;
+}
 
 }  // namespace
 
@@ -150,6 +187,10 @@ Options::Outcome Options::parse(const std::vector<std::string>& arguments) {
     } catch (const po::too_many_positional_options_error&) {
         throw levels::UsageError("too many arguments: " + s.program + " takes at most " +
                                  std::to_string(s.positional_max) + " " + s.positional_name + s.hint());
+    } catch (const po::unknown_option& error) {
+        const std::string near = nearest_option(s.named, error.get_option_name());
+        throw levels::UsageError(std::string(error.what()) + (near.empty() ? "" : ": did you mean --" + near + "?") +
+                                 s.hint());
     } catch (const po::error& error) {
         throw levels::UsageError(std::string(error.what()) + s.hint());
     }
@@ -158,7 +199,7 @@ Options::Outcome Options::parse(const std::vector<std::string>& arguments) {
         return Outcome::done;
     }
     if (s.version) {
-        std::cout << s.program << " (" << version_text() << ")\n" << std::flush;
+        std::cout << s.program << " (" << project_name() << ") " << version_number() << "\n" << std::flush;
         return Outcome::done;
     }
     for (const auto& name : s.required)

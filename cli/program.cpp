@@ -13,6 +13,8 @@
 namespace cli {
 
 const char* version_text() { return "sph_rre " SPHRRE_VERSION; }
+const char* project_name() { return "sph_rre"; }
+const char* version_number() { return SPHRRE_VERSION; }
 
 std::string one_line(const std::string& text) { return levels::one_line(text); }
 

@@ -25,6 +25,9 @@ int run_program(const char* program, int argc, char** argv, const ProgramBody& b
 // The project and its version, from project(VERSION) in CMakeLists.txt: "sph_rre 2.0.0".
 // Provenance lines carry it, so that every output says which release wrote it.
 const char* version_text();
+// Its two parts, for --version in GNU's form "rre (sph_rre) 2.0.0".
+const char* project_name();
+const char* version_number();
 
 // `text` as one printable line (levels::one_line): newline, carriage return and tab as \n, \r, \t,
 // NUL as \0, other control bytes (and DEL) as \xNN; the backslash and bytes of 0x80 and above

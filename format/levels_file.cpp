@@ -13,6 +13,7 @@
 #include <unordered_set>
 
 #include "decimal.hpp"
+#include "escape.hpp"
 
 namespace levels {
 
@@ -235,8 +236,9 @@ bool is_blank(const std::string& line) { return std::all_of(line.begin(), line.e
 
 // The cells of a line: runs of non-blanks, or double-quoted strings ("" is one quote inside).
 // Cell texts go into `text`, their (offset, length) into `spans`.
-void split_cells(std::string_view line, std::string& text, std::vector<std::pair<std::size_t, std::size_t>>& spans,
-                 const std::string& source, long line_number) {
+void split_blank_separated(std::string_view line, std::string& text,
+                           std::vector<std::pair<std::size_t, std::size_t>>& spans, const std::string& source,
+                           long line_number) {
     text.clear();
     spans.clear();
     std::size_t i = 0;
@@ -272,6 +274,79 @@ void split_cells(std::string_view line, std::string& text, std::vector<std::pair
     }
 }
 
+// The cells of a comma- or tab-separated line: the text between separators, blanks around it
+// dropped, or a double-quoted string ("" is one quote inside) in which the separator is text.
+// An empty field is an empty cell.
+void split_at(char separator, std::string_view line, std::string& text,
+              std::vector<std::pair<std::size_t, std::size_t>>& spans, const std::string& source, long line_number) {
+    text.clear();
+    spans.clear();
+    const auto is_pad = [separator](char c) { return c != separator && is_blank_char(c); };
+    std::size_t i = 0;
+    while (true) {
+        while (i < line.size() && is_pad(line[i])) ++i;
+        const std::size_t start = text.size();
+        if (i < line.size() && line[i] == '"') {
+            ++i;
+            while (true) {
+                if (i == line.size())
+                    throw InputError(source, line_number, "a quoted cell is not closed (add the closing \")");
+                if (line[i] == '"') {
+                    if (i + 1 < line.size() && line[i + 1] == '"') {
+                        text += '"';
+                        i += 2;
+                        continue;
+                    }
+                    ++i;
+                    break;
+                }
+                text += line[i++];
+            }
+            while (i < line.size() && is_pad(line[i])) ++i;
+            if (i < line.size() && line[i] != separator)
+                throw InputError(source, line_number,
+                                 std::string("a quoted cell must be followed by the separator ") +
+                                     (separator == ',' ? "','" : "(a tab)"));
+        } else {
+            std::size_t end = i;
+            while (end < line.size() && line[end] != separator) ++end;
+            std::size_t last = end;
+            while (last > i && is_pad(line[last - 1])) --last;
+            text.append(line.substr(i, last - i));
+            i = end;
+        }
+        spans.emplace_back(start, text.size() - start);
+        if (i == line.size()) return;
+        ++i;  // the separator
+    }
+}
+
+// How the header line separates its names: a comma outside double quotes makes the file
+// comma-separated, else a tab makes it tab-separated, else cells are separated by blanks.
+char detect_separator(std::string_view line) {
+    bool quoted = false, tab = false;
+    for (const char c : line) {
+        if (c == '"') quoted = !quoted;
+        if (quoted) continue;
+        if (c == ',') return ',';
+        if (c == '\t') tab = true;
+    }
+    return tab ? '\t' : ' ';
+}
+
+void split_cells(char separator, std::string_view line, std::string& text,
+                 std::vector<std::pair<std::size_t, std::size_t>>& spans, const std::string& source, long line_number) {
+    if (separator == ' ')
+        split_blank_separated(line, text, spans, source, line_number);
+    else
+        split_at(separator, line, text, spans, source, line_number);
+}
+
+void split_cells(std::string_view line, std::string& text, std::vector<std::pair<std::size_t, std::size_t>>& spans,
+                 const std::string& source, long line_number) {
+    split_blank_separated(line, text, spans, source, line_number);
+}
+
 std::vector<std::string> cell_strings(const std::string& text,
                                       const std::vector<std::pair<std::size_t, std::size_t>>& spans) {
     std::vector<std::string> out;
@@ -304,6 +379,13 @@ void check_names(const std::vector<std::string>& names, const ReadLimits& limits
     seen.reserve(names.size());
     for (const auto& name : names)
         if (!seen.insert(name).second) throw InputError(source, line_number, "column " + quoted_token(name) + " named twice");
+}
+
+// Why a row of another width may be a question of the separator.
+std::string separator_note(char separator) {
+    if (separator == ',') return " (read as comma-separated: the header line has a comma)";
+    if (separator == '\t') return " (read as tab-separated: the header line has a tab)";
+    return "";
 }
 
 std::string megabytes_note(std::size_t bytes) {
@@ -372,7 +454,8 @@ LevelsTable read_table(ByteSource& bytes, const std::string& source, const ReadO
             }
             continue;
         }
-        split_cells(line, cell_text, spans, source, line_number);
+        if (!have_columns) table.separator = detect_separator(line);
+        split_cells(table.separator, line, cell_text, spans, source, line_number);
         if (!have_columns) {
             std::vector<std::string> names = cell_strings(cell_text, spans);
             if (all_numbers(names))
@@ -385,7 +468,7 @@ LevelsTable read_table(ByteSource& bytes, const std::string& source, const ReadO
         if (spans.size() != table.columns.size())
             throw InputError(source, line_number,
                              "expected " + std::to_string(table.columns.size()) + " columns, got " +
-                                 std::to_string(spans.size()));
+                                 std::to_string(spans.size()) + separator_note(table.separator));
         if (table.rows.size() == limits.max_rows)
             throw InputError(source, line_number,
                              "more than " + std::to_string(limits.max_rows) +
@@ -525,24 +608,6 @@ std::string csv_cell(const std::string& raw) {
     return plain ? cell : quoted_cell(cell, '"');
 }
 
-std::string json_string(const std::string& text) {
-    std::string out = "\"";
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (byte < 0x20) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\u%04x", byte);
-            out += escaped;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
 // The columns for a message: every name up to a point, then how many there are.
 std::string column_list(const std::vector<std::string>& columns) {
     constexpr std::size_t shown_columns = 20;
@@ -612,7 +677,7 @@ struct Descriptor {
 
 std::string open_problem(int error) {
     switch (error) {
-        case ENOENT: return "cannot open file (check the path)";  // nothing there
+        case ENOENT: return std::string("cannot open file: ") + std::strerror(error) + " (check the path)";
         case EACCES:
         case EPERM: return "cannot open file: permission denied (check the permissions of the file and its directories)";
         case ENOTDIR: return "cannot open file: a part of the path is not a directory (check the path)";
@@ -655,6 +720,8 @@ void LevelsWriter::comment(const std::string& text) {
     comments_.push_back(text);
 }
 
+void LevelsWriter::name_columns(std::vector<std::string> columns) { name_columns_ = std::move(columns); }
+
 void LevelsWriter::row(const std::vector<std::string>& cells) {
     if (cells.size() != columns_.size()) throw std::logic_error("LevelsWriter: row width differs from columns");
     rows_.push_back(cells);
@@ -663,19 +730,29 @@ void LevelsWriter::row(const std::vector<std::string>& cells) {
 std::string LevelsWriter::render(TableFormat format) const {
     std::string out;
     if (format == TableFormat::json) {
-        out = "{\n  \"provenance\": " + json_string(provenance_) + ",\n  \"comments\": [";
-        for (std::size_t i = 0; i < comments_.size(); ++i)
-            out += (i ? ",\n    " : "\n    ") + json_string(comments_[i]);
-        out += comments_.empty() ? "],\n  \"columns\": [" : "\n  ],\n  \"columns\": [";
-        for (std::size_t i = 0; i < columns_.size(); ++i) out += (i ? ", " : "") + json_string(columns_[i]);
-        out += "],\n  \"rows\": [";
-        for (std::size_t r = 0; r < rows_.size(); ++r) {
-            out += r ? ",\n    [" : "\n    [";
-            for (std::size_t i = 0; i < rows_[r].size(); ++i)
-                out += (i ? ", " : "") + (rows_[r][i] == "NA" ? std::string("null") : json_string(rows_[r][i]));
-            out += "]";
+        // Records: one object per row, so that pandas.read_json(path) and jsonlite::fromJSON(path)
+        // load the table in one call; the provenance and the comments go with every record under
+        // "#provenance" and "#comments" (a name no header of ours uses), so that no record is
+        // without its origin. A cell of a name column is its text; NA elsewhere is null.
+        std::string meta = "\"#provenance\": " + json_string(provenance_) + ", \"#comments\": [";
+        for (std::size_t i = 0; i < comments_.size(); ++i) meta += (i ? ", " : "") + json_string(comments_[i]);
+        meta += "]";
+        std::vector<std::string> keys;
+        std::vector<bool> names;
+        for (const auto& column : columns_) {
+            keys.push_back(json_string(column) + ": ");
+            names.push_back(std::find(name_columns_.begin(), name_columns_.end(), column) != name_columns_.end());
         }
-        out += rows_.empty() ? "]\n}\n" : "\n  ]\n}\n";
+        out = "[";
+        for (std::size_t r = 0; r < rows_.size(); ++r) {
+            out += r ? ",\n  {" : "\n  {";
+            out += meta;
+            for (std::size_t i = 0; i < rows_[r].size(); ++i)
+                out += ", " + keys[i] +
+                       (rows_[r][i] == "NA" && !names[i] ? std::string("null") : json_string(rows_[r][i]));
+            out += "}";
+        }
+        out += rows_.empty() ? "]\n" : "\n]\n";
         return out;
     }
     const bool csv = format == TableFormat::csv;

@@ -153,6 +153,7 @@ struct LevelsTable {
     std::vector<std::string> columns;    // from the header line (or a "# columns:" comment)
     Rows rows;                           // one row of cells per data line
     std::vector<long> row_lines;         // line number of each row, for messages
+    char separator = ' ';                // ' ' blanks, ',' comma- or '\t' tab-separated (the header line decides)
 
     // Index of a column; throws InputError naming the available columns if absent.
     std::size_t column_index(const std::string& name) const;
@@ -229,8 +230,11 @@ std::shared_ptr<RowCheck> row_check(std::function<void(const LevelsTable&)> begi
                                     std::function<void(const LevelsTable&, std::size_t)> check);
 
 // Parses the structure: comments, the column names (the first line that is not a comment, or a
-// "# columns:" comment before it), and rows with as many cells as columns. A cell is a run of
-// non-blank characters, or a double-quoted string in which "" stands for one quote. A UTF-8 byte
+// "# columns:" comment before it), and rows with as many cells as columns. The header line
+// decides the separator: a comma outside double quotes makes the file comma-separated, else a tab
+// tab-separated (cells are then the text between separators, blanks around it dropped), else
+// cells are runs of non-blank characters. A cell may be a double-quoted string in which "" stands
+// for one quote (and the separator is text). A UTF-8 byte
 // order mark before the first line is skipped. Throws InputError, at the line, for an empty
 // input, a NUL byte, a line, header or table past the limits, a missing or repeated header, a
 // header of numbers (a data row where the names should be), a repeated column name, a row of the
@@ -243,9 +247,11 @@ LevelsTable read_levels(std::istream& in, const std::string& source, const ReadO
 LevelsTable read_levels_file(const std::string& path, const ReadOptions& options = {});
 
 // The forms a table can be written in (--format): text is the levels file itself; csv the same
-// with commas (comment lines kept, "#"-prefixed); json one object
-//   {"provenance": "...", "comments": [...], "columns": [...], "rows": [[...], ...]}
-// with every number as a string, so that no digit is lost, and NA as null.
+// with commas (comment lines kept, "#"-prefixed); json a list of records, one object per row,
+//   [{"#provenance": "...", "#comments": [...], "Np": "8", "h": "1.25e-01", ...}, ...]
+// which pandas.read_json(path) loads in one call: every number as a string, so that no digit is
+// lost, NA as null (except in the name columns, LevelsWriter::name_columns), text as valid JSON
+// whatever bytes it holds (escape.hpp).
 enum class TableFormat { text, csv, json };
 std::optional<TableFormat> parse_table_format(const std::string& name);
 inline const char* table_format_choices() { return "text, csv, json"; }
@@ -262,6 +268,8 @@ public:
     // Every row must have one cell per column; cells are preformatted (format_real, "NA", integers,
     // words). A cell with a blank or a quote in it is written double-quoted.
     void row(const std::vector<std::string>& cells);
+    // Columns whose cells are names, not values: "NA" there is a name and stays text in JSON.
+    void name_columns(std::vector<std::string> columns);
     std::string text() const { return render(TableFormat::text); }
     std::string render(TableFormat format) const;
 
@@ -270,6 +278,7 @@ private:
     std::vector<std::string> comments_;
     std::vector<std::string> columns_;
     std::vector<std::vector<std::string>> rows_;
+    std::vector<std::string> name_columns_;
 };
 
 }  // namespace levels

@@ -2,6 +2,7 @@
 #include <cstdlib>
 
 #include "errors.hpp"
+#include "escape.hpp"
 #include "options.hpp"
 #include "precision_names.hpp"
 #include "real_text.hpp"
@@ -14,14 +15,16 @@ namespace {
 using levels::UsageError;
 
 const char* usage =
-    "usage: rre [FILE|-] [--var COLUMN]... [--orders known|apparent] [--p0 P] [--dp D]\n"
+    "usage: rre [FILE|-] [--var COLUMN]... [--spacing COLUMN | --cells COLUMN --dim D] [--digits N]\n"
+    "           [--orders known|apparent] [--p0 P] [--dp D]\n"
     "           [--exact VALUE... | --exact-column COLUMN...] [--max-m M] [--precision TYPE]\n"
     "           [--order-tolerance T] [--noise-factor S] [--ratio-tolerance R] [--format F] [-o FILE]\n"
     "       rre --best [FILE|-] [--var COLUMN]... [the same options]\n"
     "       rre --gci  [FILE|-] [--var COLUMN]... [--exact... | --exact-column...] [--precision TYPE]\n"
     "                  [--format text|csv|json|markdown|latex] [-o FILE]\n"
     "       rre --lsq  [FILE|-] [--var COLUMN]... [--exact... | --exact-column...] [--precision TYPE]\n"
-    "                  [--format F] [-o FILE]";
+    "                  [--format F] [-o FILE]\n"
+    "       --best, --gci and --lsq print one line per variable on a terminal; --table for the table";
 
 const char* about =
     "Repeated Richardson extrapolation of the columns of a levels file (docs/levels-format.md):\n"
@@ -29,8 +32,9 @@ const char* about =
     "with an uncertainty the data back, or an abstention; --gci, the three-grid GCI of Celik et\n"
     "al. (2008) on every three successive levels; --lsq, the least-squares uncertainty of Eca and\n"
     "Hoekstra (2014). The spacing h may vary from level to level. Reads standard input when FILE is\n"
-    "absent or '-'; writes standard output unless -o FILE. Exit status: 0 success, 1 bad data\n"
-    "(FILE:LINE: problem), 2 bad command line.";
+    "absent or '-'; writes standard output unless -o FILE. The input may be blank-, comma- or\n"
+    "tab-separated (the header line decides), its rows in any order (sorted by h). Exit status:\n"
+    "0 success, 1 bad data (FILE:LINE: problem), 2 bad command line.";
 
 // Syntax check of a numeric option at parse time; its value is read in the working type by run().
 void check_number(const std::string& option, const std::string& text) {
@@ -42,19 +46,35 @@ void check_number(const std::string& option, const std::string& text) {
 // Sign and range checks on a numeric option, in long double (enough to judge sign and order).
 long double rough_value(const std::string& text) { return std::strtold(text.c_str(), nullptr); }
 
-// --var a,b and --var a --var b alike.
-std::vector<std::string> split_list(const std::vector<std::string>& given) {
+// --var a,b and --var a --var b alike; '\,' is a comma in a name, '\\' a backslash.
+std::vector<std::string> split_list(const std::string& option, const std::vector<std::string>& given) {
     std::vector<std::string> out;
     for (const std::string& item : given) {
-        std::size_t start = 0;
-        while (true) {
-            const std::size_t comma = item.find(',', start);
-            const std::string name = item.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-            if (name.empty()) throw UsageError("--var '" + item + "': an empty column name");
+        std::string name;
+        const auto finish = [&] {
+            if (name.empty()) throw UsageError("--" + option + " '" + item + "': an empty column name");
             out.push_back(name);
-            if (comma == std::string::npos) break;
-            start = comma + 1;
+            name.clear();
+        };
+        for (std::size_t i = 0; i < item.size(); ++i) {
+            if (item[i] == '\\' && i + 1 < item.size() && (item[i + 1] == ',' || item[i + 1] == '\\'))
+                name += item[++i];
+            else if (item[i] == ',')
+                finish();
+            else
+                name += item[i];
         }
+        finish();
+    }
+    return out;
+}
+
+// A column name as split_list reads it back: ',' and '\' escaped.
+std::string list_item(const std::string& name) {
+    std::string out;
+    for (const char c : name) {
+        if (c == ',' || c == '\\') out += '\\';
+        out += c;
     }
     return out;
 }
@@ -86,16 +106,27 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
     Options options;
     std::vector<std::string> vars, inputs;
     std::optional<std::string> orders, p0, dp, precision, format, output;
-    std::optional<long> max_m;
-    bool best = false, gci = false, lsq = false;
+    std::optional<long> max_m, dim, digits;
+    std::optional<std::string> spacing;
+    bool best = false, gci = false, lsq = false, table = false, summary = false;
     cli::Options parser("rre", usage, about);
-    parser.texts("var", vars, "COLUMN", "column to extrapolate, repeatable or a comma-separated list (default psi_mid, "
-                                        "which the file must then have)")
+    std::vector<std::string> exact_columns;
+    parser.texts("var", vars, "COLUMN", "column to extrapolate, repeatable or a comma-separated list ('\\,' for a comma "
+                                        "in a name; default psi_mid, which the file must then have)")
+        .text("spacing", spacing, "COLUMN", "the column of the grid spacing h (default h)")
+        .text("cells", options.cells, "COLUMN", "take h = N^(-1/D) from the cell counts N of COLUMN (with --dim)")
+        .integer("dim", dim, 1, 3, "D", "the dimension of the grids of --cells (1, 2 or 3)")
+        .integer("digits", digits, 1, 1000, "N",
+                 "at most N significant digits per number (default: the input's own digits at m = 0, the working "
+                 "type's round-trip digits for computed values)")
+        .flag("table", table, "--best, --gci, --lsq: the full table, also on a terminal")
+        .flag("summary", summary, "--best, --gci, --lsq: one line per variable, also into a file or pipe")
         .text("orders", orders, "MODE", "known: p_m = p0 + m dp (Eq. 33-34, default); apparent: p_U (Eq. 35-36)")
         .text("p0", p0, "P", "orders p_m = P + m D (default 2, 2); with apparent orders the orders p_U is checked against")
         .text("dp", dp, "D", "see --p0")
         .texts("exact", options.exact_values, "VALUE", "exact solution, one per --var: adds error, abs_error, p_E (Eq. 25)")
-        .texts("exact-column", options.exact_columns, "COLUMN", "exact solution per level from a column, one per --var")
+        .texts("exact-column", exact_columns, "COLUMN",
+               "exact solution per level from a column, one per --var (a list like --var)")
         .integer("max-m", max_m, 0, 100000, "M", "extrapolate up to m = M (default: as far as the levels allow)")
         .text("precision", precision, "TYPE",
               "float128, 50 or 100 (default: the narrowest of them that holds every input value exactly)")
@@ -117,6 +148,9 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
         return options;
     }
     if (int(best) + int(gci) + int(lsq) > 1) throw UsageError("--best, --gci and --lsq exclude each other: choose one");
+    if (table && summary) throw UsageError("--table and --summary exclude each other: choose one");
+    if (table) options.layout = Layout::table;
+    if (summary) options.layout = Layout::summary;
     if (best) options.mode = Mode::best;
     if (gci) options.mode = Mode::gci;
     if (lsq) options.mode = Mode::lsq;
@@ -136,9 +170,22 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
         options.output = *output;
     }
     if (parser.given("var")) {
-        options.vars = split_list(vars);
+        options.vars = split_list("var", vars);
         options.vars_given = true;
     }
+    if (parser.given("exact-column")) options.exact_columns = split_list("exact-column", exact_columns);
+    if (spacing) {
+        if (spacing->empty()) throw UsageError("--spacing needs a column name");
+        if (options.cells) throw UsageError("--spacing and --cells exclude each other: give h one way");
+        options.spacing = *spacing;
+    }
+    if (options.cells && options.cells->empty()) throw UsageError("--cells needs a column name");
+    if (options.cells && !dim) throw UsageError("--cells needs --dim D, the dimension of the grids (h = N^(-1/D))");
+    if (dim && !options.cells) throw UsageError("--dim applies to --cells only");
+    if (dim) options.dim = static_cast<int>(*dim);
+    if (digits) options.digits = static_cast<int>(*digits);
+    if ((table || summary) && (options.mode == Mode::table))
+        throw UsageError(std::string("--") + (table ? "table" : "summary") + " applies to --best, --gci and --lsq");
     if (orders) {
         if (*orders == "known")
             options.orders = Orders::known;
@@ -200,22 +247,29 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
 }
 
 std::string command_text(const Options& options) {
+    using levels::shell_word;
     std::string text = "rre";
     if (options.mode != Mode::table) text += std::string(" ") + mode_option(options.mode);
-    for (const auto& var : options.vars) text += " --var " + var;
+    for (const auto& var : options.vars) text += " --var " + shell_word(list_item(var));
+    if (options.spacing != "h") text += " --spacing " + shell_word(options.spacing);
+    if (options.cells) text += " --cells " + shell_word(*options.cells);
+    if (options.dim) text += " --dim " + std::to_string(*options.dim);
     if (options.mode == Mode::table || options.mode == Mode::best) {
         text += std::string(" --orders ") + (options.orders == Orders::known ? "known" : "apparent");
-        text += " --p0 " + options.p0 + " --dp " + options.dp;
+        text += " --p0 " + shell_word(options.p0) + " --dp " + shell_word(options.dp);
     }
-    for (const auto& value : options.exact_values) text += " --exact " + value;
-    for (const auto& column : options.exact_columns) text += " --exact-column " + column;
+    for (const auto& value : options.exact_values) text += " --exact " + shell_word(value);
+    for (const auto& column : options.exact_columns) text += " --exact-column " + shell_word(list_item(column));
     if (options.max_m) text += " --max-m " + std::to_string(*options.max_m);
-    if (options.precision) text += " --precision " + *options.precision;
-    if (options.order_tolerance) text += " --order-tolerance " + *options.order_tolerance;
-    if (options.noise_factor) text += " --noise-factor " + *options.noise_factor;
-    if (options.ratio_tolerance) text += " --ratio-tolerance " + *options.ratio_tolerance;
+    if (options.precision) text += " --precision " + shell_word(*options.precision);
+    if (options.order_tolerance) text += " --order-tolerance " + shell_word(*options.order_tolerance);
+    if (options.noise_factor) text += " --noise-factor " + shell_word(*options.noise_factor);
+    if (options.ratio_tolerance) text += " --ratio-tolerance " + shell_word(*options.ratio_tolerance);
+    if (options.digits) text += " --digits " + std::to_string(*options.digits);
     if (options.format != OutputFormat::text) text += std::string(" --format ") + format_name(options.format);
-    text += " " + options.input;
+    // A file name starting with '-' would read as an option: "--" before it.
+    text += std::string(" ") + (!options.input.empty() && options.input[0] == '-' && options.input != "-" ? "-- " : "") +
+            shell_word(options.input);
     return text;
 }
 

@@ -20,12 +20,20 @@ namespace rre {
 enum class Mode { table, best, gci, lsq };
 // --format: the table forms of every mode; --gci also as Markdown or LaTeX.
 enum class OutputFormat { text, csv, json, markdown, latex };
+// The form of --best, --gci and --lsq in text: one line per variable (summary) or the full table.
+// automatic: the summary when standard output is a terminal and no -o or --format is given, so
+// that files and pipes keep getting the table.
+enum class Layout { automatic, table, summary };
 
 struct Options {
     std::string input = "-";   // levels file; "-" reads standard input
     std::string output = "-";  // "-" writes standard output
-    std::vector<std::string> vars{"psi_mid"};  // --var, repeatable (or a comma-separated list)
+    std::vector<std::string> vars{"psi_mid"};  // --var, repeatable (or a comma-separated list, '\,' a comma)
     bool vars_given = false;
+    std::string spacing = "h";          // --spacing COLUMN: the grid spacing h
+    std::optional<std::string> cells;   // --cells COLUMN: h = N^(-1/D) from the cell counts N
+    std::optional<int> dim;             // --dim D, with --cells
+    std::optional<int> digits;          // --digits N: at most N significant digits per number
     Orders orders = Orders::known;
     std::string p0 = "2";  // numbers stay text until the working type is known
     std::string dp = "2";
@@ -39,7 +47,16 @@ struct Options {
     std::optional<std::string> ratio_tolerance;  // default "1e-6"
     Mode mode = Mode::table;
     OutputFormat format = OutputFormat::text;
+    Layout layout = Layout::automatic;  // --table, --summary
+    bool terminal = false;  // standard output is a terminal (set by main; in-process callers leave it false)
     bool help = false;  // --help or --version was printed: nothing to run
+
+    // Whether this run writes the one-line summary rather than the table.
+    bool summary() const {
+        if (mode == Mode::table || format != OutputFormat::text) return false;
+        if (layout != Layout::automatic) return layout == Layout::summary;
+        return terminal && output == "-";
+    }
 };
 
 inline const char* default_order_tolerance = "0.1";

@@ -14,7 +14,7 @@ namespace {
 
 // Columns whose numbers enter the computation.
 std::vector<std::string> columns_read(const Options& options) {
-    std::vector<std::string> columns{"h"};
+    std::vector<std::string> columns{order_column(options)};
     for (const auto& var : options.vars) columns.push_back(var);
     for (const auto& column : options.exact_columns) columns.push_back(column);
     return columns;
@@ -57,17 +57,31 @@ void check_default_variable(const Options& options, const levels::LevelsTable& t
 namespace program {
 namespace {
 
-// rre's checks of each row as the file streams in: the columns it reads are numbers, h strictly
-// decreasing. They are set up once the header is known, unless the default variable is missing:
+// rre's checks of each row as the file streams in: the columns it reads are numbers, h (or the
+// cell count) positive. They are set up once the header is known, unless the default variable is missing:
 // then the first row ends the read with the message that says to name a column (a file with a
 // header and no rows still gets the reader's own message).
+// The spacing (or cell count) of every row is positive; the order and duplicates are checked once
+// the rows are read, since they may come in any order (prepare, run_common.hpp).
+std::shared_ptr<levels::RowCheck> positive(const std::string& column) {
+    auto index = std::make_shared<std::size_t>(0);
+    return levels::row_check([index, column](const levels::LevelsTable& table) { *index = table.column_index(column); },
+                             [index, column](const levels::LevelsTable& table, std::size_t row) {
+                                 const levels::Cell value = table.rows.cell(row, *index);
+                                 if (*levels::compare_decimal(value, "0") <= 0)
+                                     throw levels::InputError(table.source, table.row_lines[row],
+                                                              column + " = " + levels::shown_token(value) +
+                                                                  " is not positive");
+                             });
+}
+
 class InputChecks : public levels::RowCheck {
 public:
     explicit InputChecks(const Options& options) : options_(options) {}
     void begin(const levels::LevelsTable& table) override {
         default_variable_missing_ = !options_.vars_given && !table.has_column(options_.vars.front());
         if (default_variable_missing_) return;
-        checks_ = {levels::check_numbers(columns_read(options_)), levels::check_strictly_decreasing("h")};
+        checks_ = {levels::check_numbers(columns_read(options_)), positive(order_column(options_))};
         for (const auto& check : checks_) check->begin(table);
     }
     void check(const levels::LevelsTable& table, std::size_t row) override {

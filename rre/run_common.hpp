@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
+#include <sstream>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "decimal.hpp"
 #include "errors.hpp"
 #include "levels_file.hpp"
 #include "richardson.hpp"
@@ -54,15 +57,25 @@ inline std::string trimmed(const std::string& text) {
     return text.substr(first, last - first + 1);
 }
 
+// Scientific notation with `digits` significant digits (0: the round-trip digits of Real, which
+// is format_real).
 template <class Real>
-std::string cell_text(const std::optional<Real>& value) {
-    if (!value) return "NA";
-    return levels::format_real(*value == 0 ? Real(0) : *value);  // no "-0": a zero has no sign here
+std::string format_digits(const Real& value, int digits) {
+    if (digits <= 0 || digits >= levels::round_trip_digits<Real>()) return levels::format_real(value);
+    std::ostringstream out;
+    out << std::scientific << std::setprecision(digits - 1) << value;
+    return out.str();
 }
 
 template <class Real>
-std::string number_text(const Real& value) {
-    return cell_text(std::optional<Real>(value));
+std::string cell_text(const std::optional<Real>& value, int digits = 0) {
+    if (!value) return "NA";
+    return format_digits(*value == 0 ? Real(0) : *value, digits);  // no "-0": a zero has no sign here
+}
+
+template <class Real>
+std::string number_text(const Real& value, int digits = 0) {
+    return cell_text(std::optional<Real>(value), digits);
 }
 
 // A short number for comment lines (six significant digits).
@@ -109,15 +122,22 @@ Real input_epsilon(int digits) {
     return max(max(decimal, type_epsilon), std::numeric_limits<Real>::epsilon());
 }
 
-// Everything the modes share: the numbers of the table in Real, checked.
+// Everything the modes share: the numbers of the table in Real, checked, the levels ordered from
+// coarse to fine whatever the file's order.
 template <class Real>
 struct Prepared {
     std::vector<Real> h;
+    std::vector<std::string> h_text;        // h as the input writes it (computed from --cells: format_real)
     Spacing<Real> spacing;
     std::vector<std::vector<Real>> vars;    // one per --var
+    std::vector<std::vector<std::string>> var_text;  // the input's own text of every value
     std::vector<int> var_digits;
     std::vector<std::vector<Real>> exacts;  // none, or one per --var (one value per level)
-    std::vector<std::string> np;            // Np tokens, or 1-based level numbers
+    std::vector<std::string> np;            // the level's label: Np or --cells tokens, or 1-based level numbers
+    std::string level_label = "Np";         // "Np", the --cells column, or "level"
+    std::vector<std::string> notes;         // how the input was read, for the input line
+    std::vector<long> lines;                // the file line of each level
+    int digits = 0;                         // significant digits of a computed value (computed_digits)
     Settings<Real> settings;
 
     bool with_exact() const { return !exacts.empty(); }
@@ -127,7 +147,92 @@ struct Prepared {
         s.input_epsilon = input_epsilon<Real>(var_digits[v]);
         return s;
     }
+    // A computed value: the working type's round-trip digits, or --digits.
+    std::string text(const std::optional<Real>& value) const { return cell_text(value, digits); }
+    // An input value as the file writes it (no digit added, none lost), unless --digits asks for fewer.
+    int requested_digits = 0;  // --digits, 0 for none
+    std::string input_text(const std::string& token, const Real& value) const {
+        if (requested_digits > 0 && levels::scan_number(token).significant_digits > requested_digits)
+            return number_text(value, requested_digits);
+        return token;
+    }
+    std::string value_text(std::size_t v, std::size_t g) const { return input_text(var_text[v][g], vars[v][g]); }
+    std::string spacing_text_of(std::size_t g) const { return input_text(h_text[g], h[g]); }
 };
+
+// The column that orders the levels: h, or the cell counts.
+inline std::string order_column(const Options& options) { return options.cells ? *options.cells : options.spacing; }
+
+// h = N^(-1/D) from a cell count N, with the correctly rounded root for D = 1, 2, 3.
+template <class Real>
+Real spacing_from_cells(const Real& cells, int dim) {
+    using std::cbrt;
+    using std::sqrt;
+    if (dim == 1) return 1 / cells;
+    if (dim == 2) return 1 / sqrt(cells);
+    return 1 / cbrt(cells);
+}
+
+// The row order from coarse to fine: h decreasing, or cell counts increasing, compared exactly as
+// written. Throws InputError for two rows of one level.
+inline std::vector<std::size_t> level_order(const Options& options, const levels::LevelsTable& table) {
+    const std::string column = order_column(options);
+    const std::size_t index = table.column_index(column);
+    const int sign = options.cells ? 1 : -1;  // cells ascending, h descending
+    std::vector<std::size_t> order(table.rows.size());
+    for (std::size_t r = 0; r < order.size(); ++r) order[r] = r;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return sign * *levels::compare_decimal(table.rows.cell(a, index), table.rows.cell(b, index)) < 0;
+    });
+    for (std::size_t k = 1; k < order.size(); ++k) {
+        const auto a = table.rows.cell(order[k - 1], index), b = table.rows.cell(order[k], index);
+        if (*levels::compare_decimal(a, b) == 0) {
+            const std::size_t first = std::min(order[k - 1], order[k]), second = std::max(order[k - 1], order[k]);
+            throw levels::InputError(table.source, table.row_lines[second],
+                                     "duplicate level: " + column + " = " + levels::shown_token(b) +
+                                         " already appears on line " + std::to_string(table.row_lines[first]) +
+                                         " (remove one of the two rows)");
+        }
+    }
+    return order;
+}
+
+template <class Real>
+std::vector<Real> ordered_column(const levels::LevelsTable& table, const std::string& name,
+                                 const std::vector<std::size_t>& order) {
+    const std::vector<Real> values = table.column<Real>(name);
+    std::vector<Real> out;
+    out.reserve(values.size());
+    for (const std::size_t r : order) out.push_back(values[r]);
+    return out;
+}
+
+inline std::vector<std::string> ordered_text(const levels::LevelsTable& table, const std::string& name,
+                                             const std::vector<std::size_t>& order) {
+    const std::size_t index = table.column_index(name);
+    std::vector<std::string> out;
+    out.reserve(order.size());
+    for (const std::size_t r : order) out.push_back(table.rows.cell(r, index).str());
+    return out;
+}
+
+// The significant digits of a computed value: binary128's round-trip digits, or as many as the
+// input carries when a wider working type holds it (a 36-digit decimal that binary128 rounds is
+// read into 50 digits, but its results get 36 digits, not the 53 whose tail is the wide type's
+// round-off), never more than the working type's round-trip digits; --digits N at most N.
+template <class Real>
+int computed_digits(const Options& options, const levels::LevelsTable& table) {
+    int input = 0;
+    std::vector<std::string> columns = options.vars;
+    columns.insert(columns.end(), options.exact_columns.begin(), options.exact_columns.end());
+    if (!options.cells) columns.push_back(options.spacing);
+    for (const auto& column : columns) input = std::max(input, table.max_significant_digits(column));
+    for (const auto& value : options.exact_values) input = std::max(input, levels::scan_number(value).significant_digits);
+    int digits = std::min(levels::round_trip_digits<Real>(),
+                          std::max(levels::round_trip_digits<boost::multiprecision::float128>(), input));
+    if (options.digits) digits = std::min(digits, *options.digits);
+    return digits;
+}
 
 template <class Real>
 Prepared<Real> prepare(const Options& options, const levels::LevelsTable& table) {
@@ -145,24 +250,47 @@ Prepared<Real> prepare(const Options& options, const levels::LevelsTable& table)
         option_value<Real>("ratio-tolerance", options.ratio_tolerance.value_or(default_ratio_tolerance));
     settings.max_m = options.max_m ? *options.max_m : -1;
 
-    prepared.h = table.column<Real>("h");
+    const std::vector<std::size_t> order = level_order(options, table);
+    if (!std::is_sorted(order.begin(), order.end()))
+        prepared.notes.push_back("rows sorted from coarse to fine by " + order_column(options) +
+                                 " (the file has them in another order)");
+    if (table.separator == ',') prepared.notes.push_back("read as comma-separated");
+    if (table.separator == '\t') prepared.notes.push_back("read as tab-separated");
+    for (const std::size_t r : order) prepared.lines.push_back(table.row_lines[r]);
+    if (options.cells) {
+        const std::vector<Real> cells = ordered_column<Real>(table, *options.cells, order);
+        for (const Real& n : cells) {
+            prepared.h.push_back(spacing_from_cells(n, *options.dim));
+            prepared.h_text.push_back(format_digits(prepared.h.back(), computed_digits<Real>(options, table)));
+        }
+        prepared.notes.push_back("h = " + *options.cells + "^(-1/" + std::to_string(*options.dim) + ")");
+    } else {
+        prepared.h = ordered_column<Real>(table, options.spacing, order);
+        prepared.h_text = ordered_text(table, options.spacing, order);
+    }
     for (const auto& var : options.vars) {
-        prepared.vars.push_back(table.column<Real>(var));
+        prepared.vars.push_back(ordered_column<Real>(table, var, order));
+        prepared.var_text.push_back(ordered_text(table, var, order));
         prepared.var_digits.push_back(std::max(1, table.max_significant_digits(var)));
     }
-    for (const auto& column : options.exact_columns) prepared.exacts.push_back(table.column<Real>(column));
+    for (const auto& column : options.exact_columns) prepared.exacts.push_back(ordered_column<Real>(table, column, order));
     for (const auto& value : options.exact_values)
         prepared.exacts.emplace_back(table.rows.size(), option_value<Real>("exact", value));
+    prepared.digits = computed_digits<Real>(options, table);
+    prepared.requested_digits = options.digits.value_or(0);
     if (table.has_column("Np")) {
         (void)table.column<Real>("Np");  // copied verbatim, but only if it is a number
-        const std::size_t index = table.column_index("Np");
-        for (const auto& row : table.rows) prepared.np.push_back(row[index]);
+        prepared.np = ordered_text(table, "Np", order);
+    } else if (options.cells) {
+        prepared.level_label = *options.cells;
+        prepared.np = ordered_text(table, *options.cells, order);
     } else {
+        prepared.level_label = "level";
         for (std::size_t g = 0; g < table.rows.size(); ++g) prepared.np.push_back(std::to_string(g + 1));
     }
 
     const int levels_count = static_cast<int>(table.rows.size());
-    prepared.spacing = spacing_of(prepared.h, ratio_tolerance, table.source, table.row_lines);
+    prepared.spacing = spacing_of(prepared.h, ratio_tolerance, table.source, prepared.lines);
     if (options.mode == Mode::gci || options.mode == Mode::lsq) {
         const int needed = options.mode == Mode::gci ? 3 : 4;
         if (levels_count < needed)
@@ -195,17 +323,21 @@ std::string provenance(const Options& options, const WorkingType& type) {
            std::to_string(levels::round_trip_digits<Real>()) + "; " + version();
 }
 
-// The input's provenance, and what the working type rounds if it rounds anything.
-inline std::string input_line(const levels::LevelsTable& table, const WorkingType& type) {
-    return "input: " + (table.comments.empty() ? std::string("(no comment line)") : trimmed(table.comments.front())) +
-           (type.rounding_note.empty() ? "" : "; " + type.rounding_note);
+// The input's provenance, how it was read (separator, order, h from cells), and what the working
+// type rounds if it rounds anything.
+template <class Real>
+std::string input_line(const levels::LevelsTable& table, const WorkingType& type, const Prepared<Real>& prepared) {
+    std::string line =
+        "input: " + (table.comments.empty() ? std::string("(no comment line)") : trimmed(table.comments.front()));
+    for (const auto& note : prepared.notes) line += "; " + note;
+    return line + (type.rounding_note.empty() ? "" : "; " + type.rounding_note);
 }
 
 // The spacing for the settings line: q, or the range of the varying ratios.
 template <class Real>
-std::string spacing_text(const Spacing<Real>& spacing) {
+std::string spacing_text(const Spacing<Real>& spacing, int digits = 0) {
     if (spacing.h.size() < 2) return "q = NA (one level)";
-    if (spacing.constant) return "q = " + levels::format_real(spacing.q);
+    if (spacing.constant) return "q = " + format_digits(spacing.q, digits);
     Real lo = spacing.ratio(1), hi = lo;
     for (int g = 2; g < static_cast<int>(spacing.h.size()); ++g) {
         lo = std::min(lo, spacing.ratio(g));
@@ -216,7 +348,7 @@ std::string spacing_text(const Spacing<Real>& spacing) {
 
 template <class Real>
 std::string settings_line(const Options& options, const Prepared<Real>& prepared, const std::string& epsilons) {
-    return spacing_text(prepared.spacing) + "; p_m = " + options.p0 + " + " + options.dp +
+    return spacing_text(prepared.spacing, prepared.digits) + "; p_m = " + options.p0 + " + " + options.dp +
            " m; input epsilon = " + epsilons + "; noise factor = " + options.noise_factor.value_or(default_noise_factor) +
            "; order tolerance = " + options.order_tolerance.value_or(default_order_tolerance);
 }

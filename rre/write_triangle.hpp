@@ -14,16 +14,17 @@ std::string write_triangle(const Options& options, const levels::LevelsTable& ta
     std::string epsilons;
     for (std::size_t v = 0; v < prepared.vars.size(); ++v) {
         triangles.push_back(triangle_of(prepared, v, true));
-        epsilons += (v ? ", " : "") + levels::format_real(prepared.settings_for(v).input_epsilon);
+        epsilons += (v ? ", " : "") + prepared.text(prepared.settings_for(v).input_epsilon);
     }
 
     std::vector<std::string> columns;
     if (several) columns.push_back("var");  // one variable keeps the layout of the pipeline's files
-    columns.insert(columns.end(), {"Np", "h", "m", "value", "p_U", "psi_inf", "U"});
+    columns.insert(columns.end(), {prepared.level_label, "h", "m", "value", "p_U", "psi_inf", "U"});
     if (with_error) columns.insert(columns.end(), {"error", "abs_error", "p_E"});
     columns.push_back("diagnosis");
     levels::LevelsWriter writer(provenance<Real>(options, type), columns);
-    writer.comment(input_line(table, type));
+    writer.name_columns({"var", "diagnosis"});
+    writer.comment(input_line(table, type, prepared));
     writer.comment(settings_line(options, prepared, epsilons));
     for (std::size_t v = 0; v < triangles.size(); ++v) writer.comment(noise_line(options.vars[v], triangles[v]));
     for (std::size_t v = 0; v < triangles.size(); ++v) {
@@ -33,11 +34,12 @@ std::string write_triangle(const Options& options, const levels::LevelsTable& ta
                 const Cell<Real>& cell = triangle.cells[g][m];
                 std::vector<std::string> row;
                 if (several) row.push_back(options.vars[v]);
-                row.insert(row.end(), {prepared.np[g], levels::format_real(prepared.h[g]), std::to_string(m),
-                                       cell_text(cell.value), cell_text(cell.p_U), cell_text(cell.psi_inf),
-                                       cell_text(cell.U)});
+                // m = 0 is the input value: its own text, no digit added by the working type.
+                row.insert(row.end(), {prepared.np[g], prepared.spacing_text_of(g), std::to_string(m),
+                                       m == 0 ? prepared.value_text(v, g) : prepared.text(cell.value), prepared.text(cell.p_U), prepared.text(cell.psi_inf),
+                                       prepared.text(cell.U)});
                 if (with_error)
-                    row.insert(row.end(), {cell_text(cell.error), cell_text(cell.abs_error), cell_text(cell.p_E)});
+                    row.insert(row.end(), {prepared.text(cell.error), prepared.text(cell.abs_error), prepared.text(cell.p_E)});
                 row.push_back(diagnosis_name(cell.diagnosis));
                 writer.row(row);
             }

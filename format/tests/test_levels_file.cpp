@@ -104,9 +104,15 @@ TEST_CASE("csv and json carry the same cells", "[levels_file]") {
     writer.row({"8", "1.5e+00", "a,b"});
     writer.row({"16", "NA", "x"});
     CHECK(writer.render(levels::TableFormat::csv) == "# gen\n# c\nNp,v,note\n8,1.5e+00,\"a,b\"\n16,NA,x\n");
+    // Records, one per row, each with the provenance and comments; NA is null.
     CHECK(writer.render(levels::TableFormat::json) ==
-          "{\n  \"provenance\": \"gen\",\n  \"comments\": [\n    \"c\"\n  ],\n  \"columns\": [\"Np\", \"v\", \"note\"],\n"
-          "  \"rows\": [\n    [\"8\", \"1.5e+00\", \"a,b\"],\n    [\"16\", null, \"x\"]\n  ]\n}\n");
+          "[\n  {\"#provenance\": \"gen\", \"#comments\": [\"c\"], \"Np\": \"8\", \"v\": \"1.5e+00\", \"note\": \"a,b\"},\n"
+          "  {\"#provenance\": \"gen\", \"#comments\": [\"c\"], \"Np\": \"16\", \"v\": null, \"note\": \"x\"}\n]\n");
+    // In a name column, NA is a name.
+    levels::LevelsWriter named("gen", {"note"});
+    named.name_columns({"note"});
+    named.row({"NA"});
+    CHECK(named.render(levels::TableFormat::json) == "[\n  {\"#provenance\": \"gen\", \"#comments\": [], \"note\": \"NA\"}\n]\n");
     CHECK(levels::parse_table_format("json") == levels::TableFormat::json);
     CHECK(!levels::parse_table_format("xml"));
 }

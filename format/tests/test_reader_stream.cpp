@@ -284,9 +284,9 @@ TEST_CASE("read_levels_file says why a file cannot be read", "[levels_file][file
         }
         return std::string("no error");
     };
-    CHECK(error_of_file(dir + "/missing.levels") == dir + "/missing.levels: cannot open file (check the path)");
+    CHECK(error_of_file(dir + "/missing.levels") == dir + "/missing.levels: cannot open file: No such file or directory (check the path)");
     CHECK(error_of_file(dir) == dir + ": is a directory, not a levels file (name a file in it)");
-    CHECK(error_of_file(dir + "/missing.levels/x") == dir + "/missing.levels/x: cannot open file (check the path)");
+    CHECK(error_of_file(dir + "/missing.levels/x") == dir + "/missing.levels/x: cannot open file: No such file or directory (check the path)");
     const std::string file = dir + "/x.levels";
     {
         const int fd = ::open(file.c_str(), O_WRONLY | O_CREAT, 0600);

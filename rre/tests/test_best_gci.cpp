@@ -217,8 +217,8 @@ TEST_CASE("rre --best writes one row per variable with the documented columns", 
                       "with 2 --var, give as many exact solutions (one per --var, in the same order) or none; got 1");
     // csv and json carry the same cells.
     const auto json = testing::run_rre("--best --var psi_mid --format json", text);
-    CHECK_THAT(json, Catch::StartsWith("{") && Catch::Contains("\"provenance\": \"rre --best --var psi_mid") &&
-                         Catch::Contains("\"columns\": [\"var\", \"Np\""));
+    CHECK_THAT(json, Catch::StartsWith("[\n  {\"#provenance\": \"rre --best --var psi_mid") &&
+                         Catch::Contains("\"var\": \"psi_mid\", \"Np\": "));
     const auto csv = testing::run_rre("--best --var psi_mid --format csv", text);
     CHECK_THAT(csv, Catch::Contains("\nvar,Np,h,m,value,uncertainty,F_s,p_m,p_U,error_estimate,noise,diagnosis\n"));
 }

@@ -94,11 +94,11 @@ TEST_CASE("the output is a levels file with provenance, input line and the docum
     CHECK(testing::near_relative(value[5], float128(1) / 3, float128(8) * testing::epsilon<float128>()));
 }
 
-TEST_CASE("an exact solution adds error, abs_error and p_E; no Np column numbers the levels", "[program]") {
+TEST_CASE("an exact solution adds error, abs_error and p_E; no Np column labels the levels as levels", "[program]") {
     const std::string text = polynomial_levels<float128>(float128(1) / 3, 4, false);
     const auto column_lines = [](const std::string& out) { return lines_of(out)[4]; };
     const std::string by_column = run_rre("--var v --exact-column exact", text);
-    CHECK(column_lines(by_column) == "Np h m value p_U psi_inf U error abs_error p_E diagnosis");
+    CHECK(column_lines(by_column) == "level h m value p_U psi_inf U error abs_error p_E diagnosis");
     CHECK(words(lines_of(by_column)[5])[0] == "1");
     CHECK(words(lines_of(by_column).back())[0] == "4");
     // --exact with the same value in full gives the same rows.
@@ -171,8 +171,8 @@ TEST_CASE("bad data are input errors naming the file and the line", "[program][e
     // The h column: order and duplicates; a varying ratio is data, not an error.
     CHECK_THAT(outcome("--var v", replaced("6.25000000000000000000000000000000000e-02", "5.0e-01")),
                Catch::StartsWith("1 t.levels:6: duplicate level: h = 5.0") && Catch::Contains("line 3"));
-    CHECK_THAT(outcome("--var v", replaced("6.25000000000000000000000000000000000e-02", "9.0e-01")),
-               Catch::StartsWith("1 t.levels:6: h = 9.0") && Catch::Contains("is not smaller"));
+    // A level out of order is sorted in, not refused (test_input_forms.cpp checks the result).
+    CHECK(outcome("--var v", replaced("6.25000000000000000000000000000000000e-02", "9.0e-01")) == "ok");
     for (const char* orders : {"known", "apparent"})
         CHECK(outcome(std::string("--var v --orders ") + orders,
                       replaced("6.25000000000000000000000000000000000e-02", "5.0e-02")) == "ok");
@@ -244,6 +244,7 @@ TEST_CASE("a missing file is an input error", "[program][errors]") {
         (void)levels::read_levels_file("/nonexistent/x.levels");
         FAIL("expected an InputError");
     } catch (const levels::InputError& error) {
-        CHECK(error.where_and_what() == "/nonexistent/x.levels: cannot open file (check the path)");
+        // The system's reason, strerror(ENOENT) in glibc.
+        CHECK(error.where_and_what() == "/nonexistent/x.levels: cannot open file: No such file or directory (check the path)");
     }
 }

@@ -195,7 +195,7 @@ TEST_CASE("the output forms (--format csv, json): the same table", "[levels_run]
     options.format = *sph::parse_output_format("json");
     const std::string json = sph::run_text(options);
     CHECK(csv.find("Np,h,psi_mid,psi_mean,exact_mid,exact_mean\n") != std::string::npos);
-    CHECK(json.rfind("{\n  \"provenance\": \"" + sph::provenance_line(options) + "\"", 0) == 0);
+    CHECK(json.rfind("[\n  {\"#provenance\": \"" + sph::provenance_line(options) + "\"", 0) == 0);
     // The numbers are the text file's.
     std::istringstream in(text);
     const levels::LevelsTable table = levels::read_levels(in, "text");
