@@ -29,13 +29,18 @@ if(SPH_TESTS)
     tests/test_program.cpp
     tests/test_best_gci.cpp
     tests/test_spacing.cpp
-    tests/test_lsq.cpp)
+    tests/test_lsq.cpp
+    tests/test_input_forms.cpp)
   target_include_directories(rre_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(rre_tests PRIVATE rre_core program_harness test_main)
   catch_discover_tests(rre_tests)
   # The error contract end to end: exit codes, one stderr line, no output file.
   add_test(NAME rre_cli_contract
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_contract.sh $<TARGET_FILE:rre>)
+  # On a pseudo-terminal: the one-line summary, the table into a pipe, no wait on a terminal's
+  # stdin, --version, option suggestions (skipped without script(1)).
+  add_test(NAME rre_terminal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/terminal.sh $<TARGET_FILE:rre>)
+  set_tests_properties(rre_terminal PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # The coverage benchmark (rre/coverage/README.md): rre --best and --lsq on sequences with known

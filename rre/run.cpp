@@ -1,4 +1,7 @@
 // rre::run: the working type for the table, then the mode's writer in that type (run_TYPE.cpp).
+#include <map>
+
+#include "decimal.hpp"
 #include "exact_precision.hpp"
 #include "precision.hpp"
 #include "program.hpp"  // cli::version_text
@@ -61,19 +64,33 @@ namespace {
 // cell count) positive. They are set up once the header is known, unless the default variable is missing:
 // then the first row ends the read with the message that says to name a column (a file with a
 // header and no rows still gets the reader's own message).
-// The spacing (or cell count) of every row is positive; the order and duplicates are checked once
-// the rows are read, since they may come in any order (prepare, run_common.hpp).
-std::shared_ptr<levels::RowCheck> positive(const std::string& column) {
-    auto index = std::make_shared<std::size_t>(0);
-    return levels::row_check([index, column](const levels::LevelsTable& table) { *index = table.column_index(column); },
-                             [index, column](const levels::LevelsTable& table, std::size_t row) {
-                                 const levels::Cell value = table.rows.cell(row, *index);
-                                 if (*levels::compare_decimal(value, "0") <= 0)
-                                     throw levels::InputError(table.source, table.row_lines[row],
-                                                              column + " = " + levels::shown_token(value) +
-                                                                  " is not positive");
-                             });
-}
+// The spacing (or cell count) of every row is positive and no level comes twice, checked as the
+// rows stream in (a duplicate on line 3 of an endless input ends the read there); the rows may
+// come in any order (prepare sorts them, run_common.hpp).
+class LevelColumnCheck : public levels::RowCheck {
+public:
+    explicit LevelColumnCheck(std::string column) : column_(std::move(column)) {}
+    void begin(const levels::LevelsTable& table) override { index_ = table.column_index(column_); }
+    void check(const levels::LevelsTable& table, std::size_t row) override {
+        const levels::Cell value = table.rows.cell(row, index_);
+        const std::string shown = column_ + " = " + levels::shown_token(value);
+        if (*levels::compare_decimal(value, "0") <= 0)
+            throw levels::InputError(table.source, table.row_lines[row], shown + " is not positive");
+        const auto [place, added] = seen_.emplace(value.str(), table.row_lines[row]);
+        if (!added)
+            throw levels::InputError(table.source, table.row_lines[row],
+                                     "duplicate level: " + shown + " already appears on line " +
+                                         std::to_string(place->second) + " (remove one of the two rows)");
+    }
+
+private:
+    struct ByValue {
+        bool operator()(const std::string& a, const std::string& b) const { return *levels::compare_decimal(a, b) < 0; }
+    };
+    std::string column_;
+    std::size_t index_ = 0;
+    std::map<std::string, long, ByValue> seen_;  // the values so far, compared as decimals
+};
 
 class InputChecks : public levels::RowCheck {
 public:
@@ -81,7 +98,7 @@ public:
     void begin(const levels::LevelsTable& table) override {
         default_variable_missing_ = !options_.vars_given && !table.has_column(options_.vars.front());
         if (default_variable_missing_) return;
-        checks_ = {levels::check_numbers(columns_read(options_)), positive(order_column(options_))};
+        checks_ = {levels::check_numbers(columns_read(options_)), std::make_shared<LevelColumnCheck>(order_column(options_))};
         for (const auto& check : checks_) check->begin(table);
     }
     void check(const levels::LevelsTable& table, std::size_t row) override {

@@ -63,7 +63,8 @@ expect 1 "inf.levels:5: column 'v': 'inf': nan or inf is not allowed" "$(variant
 # (1e5000 fits the 50-digit type that these 36-digit decimals, not binary128 values, call for.)
 expect 1 "big.levels:5: column 'v': '1e9999999999999999999': number overflows" "$(variant big '5s/ 1.0077[0-9e+.-]* / 1e9999999999999999999 /')" --var v
 expect 1 "short.levels:4: expected 4 columns, got 3" "$(variant short '4s/ 1$//')" --var v
-expect 1 "up.levels:5: h = 9.0" "$(variant up '5s/1.25000000000000000000000000000000000e-01/9.0e-01/')" --var v
+# A level out of order is sorted in (rre/tests/test_input_forms.cpp); a negative h is refused.
+expect 1 "neg.levels:5: h = -1.0e-01 is not positive" "$(variant neg '5s/1.25000000000000000000000000000000000e-01/-1.0e-01/')" --var v
 expect 1 "dup.levels:5: duplicate level" "$(variant dup '5s/1.25000000000000000000000000000000000e-01/2.5e-01/')" --var v
 expect 1 "needs 5 levels, the file has 4" "$good" --var v --max-m 4
 expect 1 "needs 5 levels, the file has 4" "$good" --var v --orders apparent --max-m 2
@@ -102,7 +103,7 @@ rows() { grep -v '^#' "$1" | tail -n +2; }
 grep -qiwE 'nan|inf' <(rows "$dir/a") && fail "nan or inf in the output"
 [ "$(rows "$dir/a" | wc -l)" -eq 10 ] || fail "expected 10 rows"
 "$rre" --help >/dev/null || fail "--help failed"
-"$rre" --version | grep -q '^rre (sph_rre ' || fail "--version does not name the project"
+"$rre" --version | grep -q '^rre (sph_rre) ' || fail "--version does not name the project"
 head -1 "$dir/a" | grep -q '; sph_rre [0-9.]*$' || fail "the provenance line does not end with the version"
 # A varying refinement ratio is data, not an error.
 "$rre" "$(variant ratio '6s/6.25000000000000000000000000000000000e-02/5.0e-02/')" --var v -o "$dir/ratio.out" ||

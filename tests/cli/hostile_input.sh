@@ -177,8 +177,10 @@ run_rre() {
                          expect 1 'data/x\.levels:6: ' -- $f ;;
         h_not_decreasing) levels $f "$provenance" "$columns" "$row8" "$row16" "32 6.25e-02 1.64873 1.71837 $ex" "$row64"
                          expect 1 'data/x\.levels:5: ' -- $f ;;
+        # Rows in any order are sorted from coarse to fine, and the input line says so.
         h_increasing) levels $f "$provenance" "$columns" "$row8" "$row16" "$row32" "4 2.5e-01 1.648724 1.718306 $ex"
-                         expect 1 'data/x\.levels:6: ' -- $f ;;
+                         succeed --var psi_mid $f; grep -q '^# input: .*; rows sorted from coarse to fine by h' stdout.txt ||
+                             fail "no note of the sorting" ;;
         duplicate_level) levels $f "$provenance" "$columns" "$row8" "$row16" "$row16" "$row32"
                          expect 1 'data/x\.levels:5: ' -- $f ;;
         too_few_levels_single) # one level: nothing can be extrapolated
