@@ -1,7 +1,7 @@
 if(SPH_TESTS)
   find_package(Threads REQUIRED)
   add_executable(format_tests tests/test_real_text.cpp tests/test_levels_file.cpp tests/test_reader_stream.cpp
-                 tests/test_exact_precision.cpp tests/test_atomic_file.cpp)
+                 tests/test_exact_precision.cpp tests/test_atomic_file.cpp tests/test_escape.cpp)
   target_include_directories(format_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(format_tests PRIVATE levels_format test_main Threads::Threads)
   catch_discover_tests(format_tests)

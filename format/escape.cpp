@@ -90,14 +90,24 @@ std::string markdown_cell(std::string_view text) {
 }
 
 std::string html_comment(std::string_view text) {
+    // HTML (WHATWG, "comments"): the text must not contain "-->", "--!>" or "<!--", nor start with
+    // ">" or "->", nor end with "<!-". Each such '>' or '<' becomes its entity; "--" alone is
+    // allowed, so that a command line in the comment keeps its options as written.
+    const std::string line = one_line(text);
     std::string out;
-    for (const char c : one_line(text)) {
-        if (c == '-' && !out.empty() && out.back() == '-') out += ' ';
-        out += c;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        const bool closes = c == '>' && (i == 0 || (i >= 2 && line.compare(i - 2, 2, "--") == 0) ||
+                                         (i >= 3 && line.compare(i - 3, 3, "--!") == 0) ||
+                                         (i == 1 && line[0] == '-'));
+        const bool opens = c == '<' && (line.compare(i, 4, "<!--") == 0 || line.compare(i, std::string::npos, "<!-") == 0);
+        if (closes)
+            out += "&gt;";
+        else if (opens)
+            out += "&lt;";
+        else
+            out += c;
     }
-    // "<!-- x-" + " -->" would still be fine, but "<!-->" and "<!--->" are not: never start with '>' or "->".
-    if (!out.empty() && out.front() == '>') out.insert(out.begin(), ' ');
-    if (!out.empty() && out.back() == '-') out += ' ';
     return out;
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "latex_text.hpp"  // latex_escape: text in LaTeX, the escape of every generated .tex
+
 namespace levels {
 
 // A JSON string literal, quotes included. Valid UTF-8 is kept as it is; a byte that is not part of
@@ -17,8 +19,9 @@ std::string json_string(std::string_view text);
 // GFM needs inside code spans too), and '<' '>' '&' as HTML entities so that no tag is formed.
 std::string markdown_cell(std::string_view text);
 
-// Text inside an HTML (or Markdown) comment <!-- ... -->: one line, and "--" broken up as "- -",
-// so that nothing in it ends the comment (HTML forbids "--" inside a comment).
+// Text inside an HTML (or Markdown) comment <!-- ... -->: one line, and the '>' of "-->" or "--!>"
+// (and a leading ">" or "->") and the '<' of "<!--" as entities, so that nothing in it ends the
+// comment or opens another; "--" alone stays (HTML allows it), so that options read as written.
 std::string html_comment(std::string_view text);
 
 // Text in HTML element content or a double-quoted attribute: & < > " ' as entities, line breaks

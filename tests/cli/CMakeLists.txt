@@ -31,3 +31,16 @@ if(SPH_TESTS)
   add_test(NAME make.build_lock COMMAND bash ${PROJECT_SOURCE_DIR}/tests/make/build_lock.sh ${PROJECT_SOURCE_DIR})
   set_tests_properties(make.build_lock PROPERTIES LABELS hostile TIMEOUT 120)
 endif()
+
+# Output formats that cannot be broken or injected (injection.sh: JSON, CSV, Markdown, LaTeX).
+set(injection_script ${CMAKE_CURRENT_SOURCE_DIR}/injection.sh)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${injection_script})
+if(SPH_TESTS AND TARGET rre)
+  execute_process(COMMAND bash ${injection_script} --list OUTPUT_VARIABLE injection_cases
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  separate_arguments(injection_cases UNIX_COMMAND "${injection_cases}")
+  foreach(c IN LISTS injection_cases)
+    add_test(NAME cli.rre.injection.${c} COMMAND bash ${injection_script} $<TARGET_FILE:rre> ${c})
+    set_tests_properties(cli.rre.injection.${c} PROPERTIES LABELS hostile SKIP_RETURN_CODE 77 TIMEOUT 60)
+  endforeach()
+endif()
