@@ -747,6 +747,7 @@ check-loaders: check-regen | $(DEPS_CHECK)
 	/usr/bin/python3 tests/loaders/load_tables.py $(LOADED_TABLES)
 	bash tests/loaders/gnuplot_header.sh $(DATA)/rre/case1_cubic_mid_known.txt abs_error
 	bash tests/loaders/gnuplot_header.sh $(DATA)/rre/case3_cubic_mid_apparent.txt p_U
+	bash tests/loaders/rre_formats.sh $(RRE) $(DATA)/solver/case1_cubic.txt
 
 # README.md quotes generated files verbatim between marker lines (paper/scripts/readme_quotes.sh
 # says which lines); the quotes must match the committed files, which check-regen compares.

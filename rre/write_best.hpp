@@ -58,7 +58,7 @@ std::string write_best(const Options& options, const levels::LevelsTable& table,
         return out;
     }
     levels::LevelsWriter writer(provenance<Real>(options, type), columns);
-    writer.name_columns({"var", "diagnosis"});
+    writer.name_columns({"var"});
     writer.comment(input_line(table, type, prepared));
     writer.comment(settings_line(options, prepared, epsilons));
     writer.comment("uncertainty = F_s error_estimate + noise; error_estimate = |V[g][m] - V[g-1][m]| / (r(p_m) - 1); "

@@ -23,7 +23,7 @@ std::string write_triangle(const Options& options, const levels::LevelsTable& ta
     if (with_error) columns.insert(columns.end(), {"error", "abs_error", "p_E"});
     columns.push_back("diagnosis");
     levels::LevelsWriter writer(provenance<Real>(options, type), columns);
-    writer.name_columns({"var", "diagnosis"});
+    writer.name_columns({"var"});
     writer.comment(input_line(table, type, prepared));
     writer.comment(settings_line(options, prepared, epsilons));
     for (std::size_t v = 0; v < triangles.size(); ++v) writer.comment(noise_line(options.vars[v], triangles[v]));
