@@ -749,6 +749,13 @@ check-loaders: check-regen | $(DEPS_CHECK)
 	bash tests/loaders/gnuplot_header.sh $(DATA)/rre/case3_cubic_mid_apparent.txt p_U
 	bash tests/loaders/rre_formats.sh $(RRE) $(DATA)/solver/case1_cubic.txt
 
+# rre --report rendered by headless Chromium (rre/tests/report_browser.sh): the page has its plot,
+# its triangle grid and its numbers, and the screenshot is not blank. Not in `check`: Chromium is
+# heavy; .ci/run runs it.
+.PHONY: check-report
+check-report: $(RRE)
+	bash rre/tests/report_browser.sh $(RRE) $(DATA)/solver/case1_cubic.txt $(SCRATCH)/report
+
 # README.md quotes generated files verbatim between marker lines (paper/scripts/readme_quotes.sh
 # says which lines); the quotes must match the committed files, which check-regen compares.
 README_QUOTES := $(TABLES)/headline.txt $(TABLES)/table4.txt $(TABLES)/table5.txt $(TABLES)/ledger.txt \

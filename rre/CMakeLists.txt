@@ -11,7 +11,7 @@ target_include_directories(rre_method INTERFACE $<BUILD_INTERFACE:${CMAKE_CURREN
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rre_method INTERFACE levels_format)
 
-add_library(rre_core STATIC options.cpp run.cpp run_float128.cpp run_real50.cpp run_real100.cpp)
+add_library(rre_core STATIC options.cpp run.cpp run_float128.cpp run_real50.cpp run_real100.cpp report_plot.cpp)
 target_link_libraries(rre_core PUBLIC rre_method PRIVATE program_harness)
 # -O1: a run of rre costs milliseconds (binary128 and MPFR arithmetic are library calls either
 # way), while the instantiations for five types are most of its compile time.
@@ -41,6 +41,10 @@ if(SPH_TESTS)
   # stdin, --version, option suggestions (skipped without script(1)).
   add_test(NAME rre_terminal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/terminal.sh $<TARGET_FILE:rre>)
   set_tests_properties(rre_terminal PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # --report as HTML and Markdown, without a browser (`make check-report` renders it in Chromium).
+  add_test(NAME rre_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report.sh $<TARGET_FILE:rre>
+                                   ${PROJECT_SOURCE_DIR}/data/solver/case1_cubic.txt)
+  set_tests_properties(rre_report PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # The coverage benchmark (rre/coverage/README.md): rre --best and --lsq on sequences with known

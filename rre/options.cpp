@@ -24,6 +24,7 @@ const char* usage =
     "                  [--format text|csv|json|markdown|latex] [-o FILE]\n"
     "       rre --lsq  [FILE|-] [--var COLUMN]... [--exact... | --exact-column...] [--precision TYPE]\n"
     "                  [--format F] [-o FILE]\n"
+    "       rre --report FILE.html|FILE.md [FILE|-] [--var COLUMN]... [the options of the triangle]\n"
     "       --best, --gci and --lsq print one line per variable on a terminal; --table for the table";
 
 const char* about =
@@ -85,6 +86,7 @@ const char* mode_option(Mode mode) {
         case Mode::best: return "--best";
         case Mode::gci: return "--gci";
         case Mode::lsq: return "--lsq";
+        case Mode::report: return "--report";
     }
     return "";
 }
@@ -107,7 +109,7 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
     std::vector<std::string> vars, inputs;
     std::optional<std::string> orders, p0, dp, precision, format, output;
     std::optional<long> max_m, dim, digits;
-    std::optional<std::string> spacing;
+    std::optional<std::string> spacing, report;
     bool best = false, gci = false, lsq = false, table = false, summary = false;
     cli::Options parser("rre", usage, about);
     std::vector<std::string> exact_columns;
@@ -119,6 +121,9 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
         .integer("digits", digits, 1, 1000, "N",
                  "at most N significant digits per number (default: the input's own digits at m = 0, the working "
                  "type's round-trip digits for computed values)")
+        .text("report", report, "FILE",
+              "write a report of the triangle, --best, --gci and --lsq with a convergence plot (gnuplot): FILE.html, "
+              "or FILE.md for Markdown")
         .flag("table", table, "--best, --gci, --lsq: the full table, also on a terminal")
         .flag("summary", summary, "--best, --gci, --lsq: one line per variable, also into a file or pipe")
         .text("orders", orders, "MODE", "known: p_m = p0 + m dp (Eq. 33-34, default); apparent: p_U (Eq. 35-36)")
@@ -149,6 +154,20 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
     }
     if (int(best) + int(gci) + int(lsq) > 1) throw UsageError("--best, --gci and --lsq exclude each other: choose one");
     if (table && summary) throw UsageError("--table and --summary exclude each other: choose one");
+    if (report) {
+        if (best || gci || lsq) throw UsageError("--report holds --best, --gci and --lsq already: give none of them");
+        if (output) throw UsageError("--report FILE names the output already: drop -o");
+        if (format) throw UsageError("--report FILE takes its format from the name (.html or .md): drop --format");
+        const auto ends_with = [&](const std::string& tail) {
+            return report->size() > tail.size() && report->compare(report->size() - tail.size(), tail.size(), tail) == 0;
+        };
+        if (ends_with(".md"))
+            options.report_markdown = true;
+        else if (!ends_with(".html") && !ends_with(".htm"))
+            throw UsageError("--report " + *report + ": name an .html or .md file");
+        options.mode = Mode::report;
+        options.output = *report;
+    }
     if (table) options.layout = Layout::table;
     if (summary) options.layout = Layout::summary;
     if (best) options.mode = Mode::best;
@@ -184,7 +203,7 @@ Options parse_command_line(const std::vector<std::string>& arguments) {
     if (dim && !options.cells) throw UsageError("--dim applies to --cells only");
     if (dim) options.dim = static_cast<int>(*dim);
     if (digits) options.digits = static_cast<int>(*digits);
-    if ((table || summary) && (options.mode == Mode::table))
+    if ((table || summary) && (options.mode == Mode::table || options.mode == Mode::report))
         throw UsageError(std::string("--") + (table ? "table" : "summary") + " applies to --best, --gci and --lsq");
     if (orders) {
         if (*orders == "known")
@@ -250,11 +269,12 @@ std::string command_text(const Options& options) {
     using levels::shell_word;
     std::string text = "rre";
     if (options.mode != Mode::table) text += std::string(" ") + mode_option(options.mode);
+    if (options.mode == Mode::report) text += " " + shell_word(options.output);
     for (const auto& var : options.vars) text += " --var " + shell_word(list_item(var));
     if (options.spacing != "h") text += " --spacing " + shell_word(options.spacing);
     if (options.cells) text += " --cells " + shell_word(*options.cells);
     if (options.dim) text += " --dim " + std::to_string(*options.dim);
-    if (options.mode == Mode::table || options.mode == Mode::best) {
+    if (options.mode == Mode::table || options.mode == Mode::best || options.mode == Mode::report) {
         text += std::string(" --orders ") + (options.orders == Orders::known ? "known" : "apparent");
         text += " --p0 " + shell_word(options.p0) + " --dp " + shell_word(options.dp);
     }

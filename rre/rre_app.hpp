@@ -16,8 +16,8 @@ struct LevelsTable;
 
 namespace rre {
 
-// What rre writes: the triangle (default), --best, --gci or --lsq.
-enum class Mode { table, best, gci, lsq };
+// What rre writes: the triangle (default), --best, --gci, --lsq, or --report FILE (HTML or Markdown).
+enum class Mode { table, best, gci, lsq, report };
 // --format: the table forms of every mode; --gci also as Markdown or LaTeX.
 enum class OutputFormat { text, csv, json, markdown, latex };
 // The form of --best, --gci and --lsq in text: one line per variable (summary) or the full table.
@@ -48,12 +48,13 @@ struct Options {
     Mode mode = Mode::table;
     OutputFormat format = OutputFormat::text;
     Layout layout = Layout::automatic;  // --table, --summary
+    bool report_markdown = false;       // --report FILE.md (else FILE.html)
     bool terminal = false;  // standard output is a terminal (set by main; in-process callers leave it false)
     bool help = false;  // --help or --version was printed: nothing to run
 
     // Whether this run writes the one-line summary rather than the table.
     bool summary() const {
-        if (mode == Mode::table || format != OutputFormat::text) return false;
+        if (mode == Mode::table || mode == Mode::report || format != OutputFormat::text) return false;
         if (layout != Layout::automatic) return layout == Layout::summary;
         return terminal && output == "-";
     }

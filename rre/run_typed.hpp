@@ -5,6 +5,7 @@
 #include "write_best.hpp"
 #include "write_gci.hpp"
 #include "write_lsq.hpp"
+#include "write_report.hpp"
 #include "write_triangle.hpp"
 
 namespace rre::program {
@@ -16,6 +17,7 @@ std::string run_typed(const Options& options, const levels::LevelsTable& table, 
         case Mode::best: return write_best<Real>(options, table, type);
         case Mode::gci: return write_gci<Real>(options, table, type);
         case Mode::lsq: return write_lsq<Real>(options, table, type);
+        case Mode::report: return write_report<Real>(options, table, type);
     }
     return write_triangle<Real>(options, table, type);
 }

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# rre --report without a browser (report_browser.sh renders it in Chromium): the HTML and the
+# Markdown reports are written atomically, hold the plot (gnuplot's SVG, inlined), the triangle,
+# the three results and the warnings; a report of a file whose best estimate abstains says so
+# among the warnings; bad names are refused. Usage: report.sh RRE LEVELS_FILE  (77 without gnuplot)
+set -u
+rre=$1 levels=$2
+command -v gnuplot >/dev/null || { echo "SKIP: no gnuplot"; exit 77; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+"$rre" "$levels" --var psi_mid,psi_mean --report "$dir/r.html" || fail "--report r.html"
+[ "$(grep -c '<svg' "$dir/r.html")" -eq 2 ] || fail "not one plot per variable"
+grep -q '<!DOCTYPE html>' "$dir/r.html" || fail "no HTML document"
+grep -q '<table class="triangle">' "$dir/r.html" || fail "no triangle grid"
+grep -q '<h2>Warnings</h2>' "$dir/r.html" || fail "no warnings section"
+# Self-contained: nothing is fetched (no src=, no href= but to the page itself, no script), and
+# the two plots' ids do not clash.
+grep -qE 'src=|href=.[^#]|<script' "$dir/r.html" && fail "the report refers to another file or runs a script"
+[ -z "$(grep -oE "id='[^']*'" "$dir/r.html" | sort | uniq -d)" ] || fail "two elements share an id"
+"$rre" "$levels" --var psi_mid --report "$dir/r.md" || fail "--report r.md"
+head -1 "$dir/r.md" | grep -q '^<!-- rre --report ' || fail "the Markdown report has no provenance comment"
+grep -q '^| value ± U |' "$dir/r.md" || fail "the Markdown report has no results table"
+# Two levels of v = 1 + h^2: one difference, no cell the data back: the estimate abstains.
+printf '# abstains\nh v\n0.5 1.25\n0.25 1.0625\n' >"$dir/two.levels"
+"$rre" "$dir/two.levels" --var v --report "$dir/two.html" || fail "--report on two levels"
+grep -q 'the best estimate abstains' "$dir/two.html" || fail "the abstention is not among the warnings"
+# Refused: another extension, with -o, with --best.
+"$rre" "$levels" --var psi_mid --report "$dir/r.txt" 2>/dev/null && fail "--report r.txt accepted"
+"$rre" "$levels" --var psi_mid --report "$dir/r.html" -o x 2>/dev/null && fail "--report with -o accepted"
+"$rre" "$levels" --var psi_mid --report "$dir/r.html" --best 2>/dev/null && fail "--report with --best accepted"
+[ "$failures" -eq 0 ] && echo "report.sh: all cases pass"
+exit $((failures > 0))
