@@ -39,7 +39,8 @@ if(SPH_TESTS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_contract.sh $<TARGET_FILE:rre>)
   # On a pseudo-terminal: the one-line summary, the table into a pipe, no wait on a terminal's
   # stdin, --version, option suggestions (skipped without script(1)).
-  add_test(NAME rre_terminal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/terminal.sh $<TARGET_FILE:rre>)
+  add_test(NAME rre_terminal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/terminal.sh $<TARGET_FILE:rre>
+                                     $<TARGET_FILE:solver>)
   set_tests_properties(rre_terminal PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
   # --report as HTML and Markdown, without a browser (`make check-report` renders it in Chromium).
   add_test(NAME rre_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report.sh $<TARGET_FILE:rre>

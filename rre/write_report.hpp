@@ -102,7 +102,10 @@ std::string write_report(const Options& options, const levels::LevelsTable& tabl
     const auto paragraph = [&](const std::string& text) {
         return html ? "<p>" + html_text(text) + "</p>\n" : levels::markdown_cell(text) + "\n\n";
     };
-    const std::string settings = settings_line(options, prepared, "from the digits of each variable");
+    std::string epsilons;
+    for (std::size_t v = 0; v < prepared.vars.size(); ++v)
+        epsilons += (v ? ", " : "") + prepared.text(prepared.settings_for(v).input_epsilon);
+    const std::string settings = settings_line(options, prepared, epsilons);
     body += heading("Provenance", 2);
     if (html)
         body += "<pre class=\"provenance\">" + html_text(levels::without_line_breaks(provenance<Real>(options, type))) + "\n" +
@@ -214,6 +217,9 @@ std::string write_report(const Options& options, const levels::LevelsTable& tabl
             for (std::size_t at = svg.find(id); at != std::string::npos; at = svg.find(id, at + unique.size()))
                 svg.replace(at, id.size(), unique);
         }
+        // No blank line inside: a blank line would end the HTML block of a Markdown page.
+        for (std::size_t at = svg.find("\n\n"); at != std::string::npos; at = svg.find("\n\n", at)) svg.erase(at, 1);
+        while (!svg.empty() && svg.back() == '\n') svg.pop_back();
         if (svg.empty())
             body += paragraph("No difference of successive levels to plot (every difference is zero).");
         else

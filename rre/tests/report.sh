@@ -23,6 +23,10 @@ grep -qE 'src=|href=.[^#]|<script' "$dir/r.html" && fail "the report refers to a
 "$rre" "$levels" --var psi_mid --report "$dir/r.md" || fail "--report r.md"
 head -1 "$dir/r.md" | grep -q '^<!-- rre --report ' || fail "the Markdown report has no provenance comment"
 grep -q '^| value ± U |' "$dir/r.md" || fail "the Markdown report has no results table"
+# The plot is one HTML block: no blank line between <figure> and </figure> (CommonMark ends the
+# block there).
+awk '/<figure/{inside=1} inside && /^$/{blank=1} /<\/figure>/{inside=0} END{exit blank}' "$dir/r.md" ||
+    fail "a blank line inside the Markdown report's figure"
 # Two levels of v = 1 + h^2: one difference, no cell the data back: the estimate abstains.
 printf '# abstains\nh v\n0.5 1.25\n0.25 1.0625\n' >"$dir/two.levels"
 "$rre" "$dir/two.levels" --var v --report "$dir/two.html" || fail "--report on two levels"

@@ -2,9 +2,12 @@
 # rre as a person meets it, through a pseudo-terminal (script(1) from util-linux/bsdutils): one
 # line per variable on a terminal, the table into a pipe; no silent wait on a terminal's standard
 # input; --version in GNU's form; a suggestion for a mistyped option; the system's reason for a
-# missing file. Usage: terminal.sh PATH/TO/rre   (exit 77, skipped, without script(1))
+# missing file. Usage: terminal.sh PATH/TO/rre [OTHER_PROGRAM...]   (the others: --version only;
+# exit 77, skipped, without script(1))
 set -u
 rre=$1
+shift
+others=("$@")
 command -v script >/dev/null || { echo "SKIP: no script(1)"; exit 77; }
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -46,6 +49,11 @@ printf '%s\n' "$out" | grep -q "^rre: error: no input: name a levels file" || fa
 
 # GNU's --version: "PROGRAM (PACKAGE) VERSION".
 "$rre" --version | grep -qxE 'rre \(sph_rre\) [0-9]+\.[0-9]+\.[0-9]+' || fail "--version: $("$rre" --version)"
+for program in "${others[@]}"; do
+    name=$(basename "$program")
+    "$program" --version | grep -qxE "$name \(sph_rre\) [0-9]+\.[0-9]+\.[0-9]+" ||
+        fail "$name --version: $("$program" --version)"
+done
 # A near miss gets the option it resembles.
 "$rre" "$dir/t.levels" --order known 2>&1 | grep -qF "did you mean --orders?" || fail "--order: no suggestion"
 "$rre" "$dir/t.levels" --vra T 2>&1 | grep -qF "did you mean --var?" || fail "--vra: no suggestion"
