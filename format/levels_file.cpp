@@ -234,6 +234,25 @@ bool is_blank_char(char c) { return std::isspace(static_cast<unsigned char>(c)) 
 
 bool is_blank(const std::string& line) { return std::all_of(line.begin(), line.end(), is_blank_char); }
 
+// The double-quoted cell that starts at line[i] (a '"'), "" inside standing for one quote: its
+// text is appended to `text`; returns the position after the closing quote.
+std::size_t read_quoted(std::string_view line, std::size_t i, std::string& text, const std::string& source,
+                        long line_number) {
+    ++i;
+    while (true) {
+        if (i == line.size()) throw InputError(source, line_number, "a quoted cell is not closed (add the closing \")");
+        if (line[i] == '"') {
+            if (i + 1 < line.size() && line[i + 1] == '"') {
+                text += '"';
+                i += 2;
+                continue;
+            }
+            return i + 1;
+        }
+        text += line[i++];
+    }
+}
+
 // The cells of a line: runs of non-blanks, or double-quoted strings ("" is one quote inside).
 // Cell texts go into `text`, their (offset, length) into `spans`.
 void split_blank_separated(std::string_view line, std::string& text,
@@ -247,21 +266,7 @@ void split_blank_separated(std::string_view line, std::string& text,
         if (i == line.size()) return;
         const std::size_t start = text.size();
         if (line[i] == '"') {
-            ++i;
-            while (true) {
-                if (i == line.size())
-                    throw InputError(source, line_number, "a quoted cell is not closed (add the closing \")");
-                if (line[i] == '"') {
-                    if (i + 1 < line.size() && line[i + 1] == '"') {
-                        text += '"';
-                        i += 2;
-                        continue;
-                    }
-                    ++i;
-                    break;
-                }
-                text += line[i++];
-            }
+            i = read_quoted(line, i, text, source, line_number);
             if (i < line.size() && !is_blank_char(line[i]))
                 throw InputError(source, line_number, "a quoted cell must be followed by a blank");
         } else {
@@ -287,21 +292,7 @@ void split_at(char separator, std::string_view line, std::string& text,
         while (i < line.size() && is_pad(line[i])) ++i;
         const std::size_t start = text.size();
         if (i < line.size() && line[i] == '"') {
-            ++i;
-            while (true) {
-                if (i == line.size())
-                    throw InputError(source, line_number, "a quoted cell is not closed (add the closing \")");
-                if (line[i] == '"') {
-                    if (i + 1 < line.size() && line[i + 1] == '"') {
-                        text += '"';
-                        i += 2;
-                        continue;
-                    }
-                    ++i;
-                    break;
-                }
-                text += line[i++];
-            }
+            i = read_quoted(line, i, text, source, line_number);
             while (i < line.size() && is_pad(line[i])) ++i;
             if (i < line.size() && line[i] != separator)
                 throw InputError(source, line_number,

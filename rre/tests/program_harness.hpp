@@ -20,6 +20,15 @@ inline std::vector<std::string> words(const std::string& text) {
     return out;
 }
 
+// The lines of a text, without their '\n'.
+inline std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) lines.push_back(line);
+    return lines;
+}
+
 // rre's output text for `arguments` on the levels file `levels_text` (named t.levels).
 inline std::string run_rre(const std::string& arguments, const std::string& levels_text) {
     std::istringstream in(levels_text);

@@ -15,17 +15,11 @@
 #include "rre_app.hpp"
 
 using testing::run_rre;
+using testing::lines_of;
 using testing::words;
 
 namespace {
 
-std::vector<std::string> lines_of(const std::string& text) {
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    std::string line;
-    while (std::getline(in, line)) lines.push_back(line);
-    return lines;
-}
 
 // The data rows of a text output (after the comments and the header).
 std::vector<std::vector<std::string>> rows_of(const std::string& out) {

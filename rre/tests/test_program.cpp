@@ -16,6 +16,7 @@
 using levels::float128;
 using levels::real100;
 using testing::run_rre;
+using testing::lines_of;
 using testing::words;
 
 namespace {
@@ -32,13 +33,6 @@ std::string outcome(const std::string& arguments, const std::string& levels_text
     return "ok";
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    std::string line;
-    while (std::getline(in, line)) lines.push_back(line);
-    return lines;
-}
 
 // Levels of v = L + h^2/2 - h^4/3 at h = 1/2^k, written with format_real<Real> (so with the
 // type's round-trip digits), under a provenance line of our own.
