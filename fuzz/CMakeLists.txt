@@ -31,7 +31,7 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   configure_file("${gcc_include}/quadmath.h" ${CMAKE_CURRENT_BINARY_DIR}/quadmath-include/quadmath.h COPYONLY)
   set(format_dir ${CMAKE_CURRENT_SOURCE_DIR}/../format)
   add_executable(fuzz_levels fuzz_levels.cpp ${format_dir}/levels_file.cpp ${format_dir}/message_text.cpp
-                 ${format_dir}/decimal.cpp ${format_dir}/exact_precision.cpp)
+                 ${format_dir}/decimal.cpp ${format_dir}/exact_precision.cpp ${format_dir}/escape.cpp)
   target_include_directories(fuzz_levels PRIVATE ${format_dir})
   target_include_directories(fuzz_levels SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/quadmath-include)
   target_compile_options(fuzz_levels PRIVATE -Wall -Wextra -fsanitize=fuzzer,address,undefined
