@@ -95,7 +95,7 @@ TEST_CASE("computed values get the digits the input carries, not a wide type's t
     CHECK(rows_of(run_rre("--var v --max-m 1 --digits 5", text))[0][3] == "1.2346e+00");
 }
 
-TEST_CASE("--cells with --dim: h = N^(-1/D), in any row order, comma-separated, as the h file", "[input]") {
+TEST_CASE("h from cell counts (--cells with --dim, h = N^(-1/D)), rows in any order, comma-separated: the h file's estimate", "[input]") {
     // T = 1 + h^2/2 + h^4 at h = 1/4 .. 1/64, exact decimals (python3 fractions); cells = h^-2.
     const std::string h_file = "# T = 1 + h^2/2 + h^4\nh T\n0.25 1.03515625\n0.125 1.008056640625\n"
                                "0.0625 1.0019683837890625\n0.03125 1.00048923492431640625\n"
