@@ -36,7 +36,7 @@ endif()
 # The interface format: levels files, exact number text, atomic output, error types.
 add_library(levels_format STATIC format/levels_file.cpp format/atomic_file.cpp format/latex_text.cpp
             format/message_text.cpp format/decimal.cpp format/exact_precision.cpp format/table_text.cpp
-            format/memory_limit.cpp)
+            format/escape.cpp format/memory_limit.cpp)
 # Its files are named both ways while the tree moves to path-qualified names: "format/decimal.hpp"
 # (from the project root) and "levels_file.hpp".
 target_include_directories(levels_format PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/format>

@@ -153,12 +153,15 @@ PAPER_PACKAGES := gnuplot-nox fonts-urw-base35 latexmk texlive-latex-recommended
                   texlive-fonts-recommended poppler-utils python3-mpmath
 # What `make check` needs on top: pandas and gnuplot, the readers its loader tests use, mpmath for
 # the regenerated coverage sequences, and the figures' font (Helvetica is URW's Nimbus Sans here),
-# with which gnuplot redraws the README's figure byte for byte.
-CHECK_PACKAGES := python3-pandas python3-mpmath gnuplot-nox fonts-urw-base35
+# with which gnuplot redraws the README's figure byte for byte; R, whose read.csv opens rre's CSV.
+CHECK_PACKAGES := python3-pandas python3-mpmath gnuplot-nox fonts-urw-base35 r-base-core
+# What `make check-report` needs: a real browser to render rre --report, and gnuplot for its plot.
+REPORT_PACKAGES := chromium gnuplot-nox
 # The goals that need the report's packages, and those that need the checks'; every goal needs the
 # build's.
 PAPER_GOALS := paper deterministic figures $(FIGURES)/% paper/main.pdf readme deps
 CHECK_GOALS := check check-regen check-loaders deps
+REPORT_GOALS := check-report
 
 # One stamp per set of packages that the goals on the command line need together: the packages of
 # a run are checked, and installed, by ONE apt-get run before anything else (never two at once;
@@ -166,9 +169,10 @@ CHECK_GOALS := check check-regen check-loaders deps
 # installing at the same time; under it, dpkg-query is asked again, so that the second run finds
 # what the first installed.
 goals         := $(or $(MAKECMDGOALS),$(.DEFAULT_GOAL))
-DEPS_SETS     := build $(if $(filter $(PAPER_GOALS),$(goals)),paper) $(if $(filter $(CHECK_GOALS),$(goals)),check)
+DEPS_SETS     := build $(if $(filter $(PAPER_GOALS),$(goals)),paper) $(if $(filter $(CHECK_GOALS),$(goals)),check) \
+                 $(if $(filter $(REPORT_GOALS),$(goals)),report)
 DEPS_PACKAGES := $(sort $(BUILD_PACKAGES) $(if $(filter paper,$(DEPS_SETS)),$(PAPER_PACKAGES)) \
-                   $(if $(filter check,$(DEPS_SETS)),$(CHECK_PACKAGES)))
+                   $(if $(filter check,$(DEPS_SETS)),$(CHECK_PACKAGES)) $(if $(filter report,$(DEPS_SETS)),$(REPORT_PACKAGES)))
 DEPS          := $(STAMPS)/deps-$(subst $(space),+,$(strip $(DEPS_SETS)))
 DEPS_LOCK     := flock 9
 
@@ -814,6 +818,14 @@ check-loaders: check-regen | $(DEPS)
 	/usr/bin/python3 tests/loaders/load_tables.py $(LOADED_TABLES)
 	bash tests/loaders/gnuplot_header.sh $(call rre_file,1,mid,known) abs_error
 	bash tests/loaders/gnuplot_header.sh $(call rre_file,3,mid,apparent) p_U
+	bash tests/loaders/rre_formats.sh $(RRE) $(call solver_file,1)
+
+# rre --report rendered by headless Chromium (rre/tests/report_browser.sh): the page has its plot,
+# its triangle grid and its numbers, and the screenshot is not blank. Not in `check`: Chromium is
+# heavy; .ci/run runs it.
+.PHONY: check-report
+check-report: $(RRE) | $(DEPS)
+	bash rre/tests/report_browser.sh $(RRE) $(call solver_file,1) $(SCRATCH)/report
 
 # README.md quotes generated files verbatim between marker lines (paper/scripts/readme_quotes.sh
 # says which lines); the quotes must match the committed files, which check-regen compares.

@@ -11,7 +11,7 @@ target_include_directories(rre_method INTERFACE $<BUILD_INTERFACE:${CMAKE_CURREN
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(rre_method INTERFACE levels_format)
 
-add_library(rre_core STATIC options.cpp run.cpp run_float128.cpp run_real50.cpp run_real100.cpp)
+add_library(rre_core STATIC options.cpp run.cpp run_float128.cpp run_real50.cpp run_real100.cpp report_plot.cpp)
 target_link_libraries(rre_core PUBLIC rre_method PRIVATE program_harness)
 # -O1: a run of rre costs milliseconds (binary128 and MPFR arithmetic are library calls either
 # way), while the instantiations for its three types (float128, 50 and 100 digits) are most of
@@ -33,13 +33,23 @@ if(SPH_TESTS)
     tests/test_lsq.cpp
     tests/test_uneven.cpp
     tests/test_coefficients.cpp
-    tests/test_orders.cpp)
+    tests/test_orders.cpp
+    tests/test_input_forms.cpp)
   target_include_directories(rre_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(rre_tests PRIVATE rre_core program_harness test_main)
   catch_discover_tests(rre_tests)
   # The error contract end to end: exit codes, one stderr line, no output file.
   add_test(NAME rre_cli_contract
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_contract.sh $<TARGET_FILE:rre>)
+  # On a pseudo-terminal: the one-line summary, the table into a pipe, no wait on a terminal's
+  # stdin, --version, option suggestions (skipped without script(1)).
+  add_test(NAME rre_terminal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/terminal.sh $<TARGET_FILE:rre>
+                                     $<TARGET_FILE:solver>)
+  set_tests_properties(rre_terminal PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # --report as HTML and Markdown, without a browser (`make check-report` renders it in Chromium).
+  add_test(NAME rre_report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report.sh $<TARGET_FILE:rre>
+                                   ${PROJECT_SOURCE_DIR}/data/solver/case1_cubic.txt)
+  set_tests_properties(rre_report PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # The coverage benchmark (rre/coverage/README.md): rre --best and --lsq on sequences with known

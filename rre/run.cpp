@@ -1,4 +1,7 @@
 // rre::run: the working type for the table, then the mode's writer in that type (run_TYPE.cpp).
+#include <map>
+
+#include "decimal.hpp"
 #include "exact_precision.hpp"
 #include "precision.hpp"
 #include "program.hpp"  // cli::version_text
@@ -14,7 +17,7 @@ namespace {
 
 // Columns whose numbers enter the computation.
 std::vector<std::string> columns_read(const Options& options) {
-    std::vector<std::string> columns{"h"};
+    std::vector<std::string> columns{order_column(options)};
     for (const auto& var : options.vars) columns.push_back(var);
     for (const auto& column : options.exact_columns) columns.push_back(column);
     return columns;
@@ -57,17 +60,45 @@ void check_default_variable(const Options& options, const levels::LevelsTable& t
 namespace program {
 namespace {
 
-// rre's checks of each row as the file streams in: the columns it reads are numbers, h strictly
-// decreasing. They are set up once the header is known, unless the default variable is missing:
+// rre's checks of each row as the file streams in: the columns it reads are numbers, h (or the
+// cell count) positive. They are set up once the header is known, unless the default variable is missing:
 // then the first row ends the read with the message that says to name a column (a file with a
 // header and no rows still gets the reader's own message).
+// The spacing (or cell count) of every row is positive and no level comes twice, checked as the
+// rows stream in (a duplicate on line 3 of an endless input ends the read there); the rows may
+// come in any order (prepare sorts them, run_common.hpp).
+class LevelColumnCheck : public levels::RowCheck {
+public:
+    explicit LevelColumnCheck(std::string column) : column_(std::move(column)) {}
+    void begin(const levels::LevelsTable& table) override { index_ = table.column_index(column_); }
+    void check(const levels::LevelsTable& table, std::size_t row) override {
+        const levels::Cell value = table.rows.cell(row, index_);
+        const std::string shown = column_ + " = " + levels::shown_token(value);
+        if (*levels::compare_decimal(value, "0") <= 0)
+            throw levels::InputError(table.source, table.row_lines[row], shown + " is not positive");
+        const auto [place, added] = seen_.emplace(value.str(), table.row_lines[row]);
+        if (!added)
+            throw levels::InputError(table.source, table.row_lines[row],
+                                     "duplicate level: " + shown + " already appears on line " +
+                                         std::to_string(place->second) + " (remove one of the two rows)");
+    }
+
+private:
+    struct ByValue {
+        bool operator()(const std::string& a, const std::string& b) const { return *levels::compare_decimal(a, b) < 0; }
+    };
+    std::string column_;
+    std::size_t index_ = 0;
+    std::map<std::string, long, ByValue> seen_;  // the values so far, compared as decimals
+};
+
 class InputChecks : public levels::RowCheck {
 public:
     explicit InputChecks(const Options& options) : options_(options) {}
     void begin(const levels::LevelsTable& table) override {
         default_variable_missing_ = !options_.vars_given && !table.has_column(options_.vars.front());
         if (default_variable_missing_) return;
-        checks_ = {levels::check_numbers(columns_read(options_)), levels::check_strictly_decreasing("h")};
+        checks_ = {levels::check_numbers(columns_read(options_)), std::make_shared<LevelColumnCheck>(order_column(options_))};
         for (const auto& check : checks_) check->begin(table);
     }
     void check(const levels::LevelsTable& table, std::size_t row) override {
