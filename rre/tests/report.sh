@@ -27,10 +27,13 @@ grep -q '^| value ± U |' "$dir/r.md" || fail "the Markdown report has no result
 # block there).
 awk '/<figure/{inside=1} inside && /^$/{blank=1} /<\/figure>/{inside=0} END{exit blank}' "$dir/r.md" ||
     fail "a blank line inside the Markdown report's figure"
-# Two levels of v = 1 + h^2: one difference, no cell the data back: the estimate abstains.
-printf '# abstains\nh v\n0.5 1.25\n0.25 1.0625\n' >"$dir/two.levels"
-"$rre" "$dir/two.levels" --var v --report "$dir/two.html" || fail "--report on two levels"
-grep -q 'the best estimate abstains' "$dir/two.html" || fail "the abstention is not among the warnings"
+# v = 1 + sqrt(h) on h = 1/2 ... 1/128, told the default orders 2, 4, ...: p_U stays near 1/2, a
+# gross departure in every cell, so the estimate abstains.
+{ printf '# abstains\nh v\n'
+  for k in 1 2 3 4 5 6 7; do awk -v k="$k" 'BEGIN { h = 2 ^ -k; printf "%.17g %.17g\n", h, 1 + sqrt(h) }'; done
+} >"$dir/half.levels"
+"$rre" "$dir/half.levels" --var v --report "$dir/half.html" || fail "--report on an abstaining sequence"
+grep -q 'the best estimate abstains' "$dir/half.html" || fail "the abstention is not among the warnings"
 # Refused: another extension, with -o, with --best.
 "$rre" "$levels" --var psi_mid --report "$dir/r.txt" 2>/dev/null && fail "--report r.txt accepted"
 "$rre" "$levels" --var psi_mid --report "$dir/r.html" -o x 2>/dev/null && fail "--report with -o accepted"
