@@ -224,49 +224,93 @@ namespace detail {
 
 // Gamma_m(p; g) for g = lo .. hi (see the top of this file), from the step ratios of the cells
 // (g', k), k = 1 .. m; NA when one of them is. Normalized by h_hi^p, which cancels in every ratio.
+// What does not depend on p (the ratios h_g / h_hi, the denominators r - 1 of every step) is
+// computed once, on construction, so that an order solve (solve_order), which evaluates the model
+// at many p, pays for it once per cell. Each evaluation performs the same operations on the same
+// operands as the plain recursion, so its results are the same to the last bit.
 template <class Real>
-std::optional<std::vector<Real>> leading_term(const Triangle<Real>& t, const Real& p, int m, int lo, int hi) {
-    using std::pow;
-    const std::vector<Real>& h = t.spacing.h;
-    if (lo - m < 0) return std::nullopt;
-    std::vector<Real> gamma;
-    for (int g = lo - m; g <= hi; ++g) gamma.push_back(Real(pow(Real(h[g] / h[hi]), p)));
-    for (int k = 1; k <= m; ++k) {
-        // gamma[i] holds Gamma_{k-1}(p; lo - m + i); after the pass, Gamma_k from index k on.
-        for (int i = static_cast<int>(gamma.size()) - 1; i >= k; --i) {
-            const int g = lo - m + i;
-            if (!cell_exists(t, g, k) || !t.cells[g][k].step_ratio) return std::nullopt;
-            const Real r = *t.cells[g][k].step_ratio;
-            gamma[i] = gamma[i] + (gamma[i] - gamma[i - 1]) / (r - 1);
-        }
+class LeadingTerm {
+public:
+    LeadingTerm(const Triangle<Real>& t, int m, int lo, int hi) : m_(m), width_(hi - lo + 1) {
+        const std::vector<Real>& h = t.spacing.h;
+        if (lo - m < 0) return;
+        const int size = width_ + m;
+        for (int k = 1; k <= m; ++k)
+            for (int i = size - 1; i >= k; --i) {
+                const int g = lo - m + i;
+                if (!cell_exists(t, g, k) || !t.cells[g][k].step_ratio) {
+                    denominators_.clear();
+                    return;
+                }
+                denominators_.push_back(Real(*t.cells[g][k].step_ratio - 1));
+            }
+        bases_.reserve(size);
+        for (int g = lo - m; g <= hi; ++g) bases_.push_back(Real(h[g] / h[hi]));
     }
-    std::vector<Real> out(gamma.begin() + m, gamma.end());
-    for (const Real& x : out)
-        if (!finite_or_na(x)) return std::nullopt;
-    return out;
+
+    // Gamma_m(p; lo + j) for j = 0 .. hi - lo, or false when NA.
+    bool evaluate(const Real& p) const {
+        using std::pow;
+        if (bases_.empty()) return false;
+        const int size = static_cast<int>(bases_.size());
+        gamma_.resize(size);
+        for (int i = 0; i < size; ++i) gamma_[i] = pow(bases_[i], p);
+        std::size_t step = 0;
+        Real change;
+        for (int k = 1; k <= m_; ++k) {
+            // gamma_[i] holds Gamma_{k-1}(p; lo - m + i); after the pass, Gamma_k from index k on.
+            for (int i = size - 1; i >= k; --i) {
+                change = gamma_[i];
+                change -= gamma_[i - 1];
+                change /= denominators_[step++];
+                gamma_[i] += change;
+            }
+        }
+        for (int j = m_; j < size; ++j)
+            if (!finite_or_na(gamma_[j])) return false;
+        return true;
+    }
+
+    // After a successful evaluate: Gamma_m(p; lo + j).
+    const Real& operator[](int j) const { return gamma_[m_ + j]; }
+
+private:
+    int m_, width_;
+    std::vector<Real> bases_;         // h_g / h_hi for g = lo - m .. hi; empty when NA
+    std::vector<Real> denominators_;  // r - 1 of each step, in the order the recursion takes them
+    mutable std::vector<Real> gamma_;
+};
+
+// Gamma_m(p; g-1) / Gamma_m(p; g) from a model built with lo = g-1, hi = g: the ratio of a term
+// h^p at levels g-1 and g after m steps.
+template <class Real>
+std::optional<Real> value_ratio_of(const LeadingTerm<Real>& model, const Real& p) {
+    if (!model.evaluate(p) || model[1] == 0) return std::nullopt;
+    return finite_or_na(Real(model[0] / model[1]));
 }
 
-// Gamma_m(p; g-1) / Gamma_m(p; g): the ratio of a term h^p at levels g-1 and g after m steps.
+// (Gamma_m(p; g-1) - Gamma_m(p; g-2)) / (Gamma_m(p; g) - Gamma_m(p; g-1)) from a model built
+// with lo = g-2, hi = g: what a term h^p predicts for D[g-1][m] / D[g][m].
+template <class Real>
+std::optional<Real> difference_ratio_of(const LeadingTerm<Real>& model, const Real& p) {
+    if (!model.evaluate(p)) return std::nullopt;
+    const Real fine = model[2] - model[1];
+    if (fine == 0) return std::nullopt;
+    return finite_or_na(Real((model[1] - model[0]) / fine));
+}
+
 template <class Real>
 std::optional<Real> value_ratio(const Triangle<Real>& t, int m, int g, const Real& p) {
     using std::pow;
     if (t.spacing.constant) return finite_or_na(Real(pow(t.spacing.q, p)));
-    const auto gamma = leading_term(t, p, m, g - 1, g);
-    if (!gamma || (*gamma)[1] == 0) return std::nullopt;
-    return finite_or_na(Real((*gamma)[0] / (*gamma)[1]));
+    return value_ratio_of(LeadingTerm<Real>(t, m, g - 1, g), p);
 }
 
-// (Gamma_m(p; g-1) - Gamma_m(p; g-2)) / (Gamma_m(p; g) - Gamma_m(p; g-1)): what a term h^p
-// predicts for D[g-1][m] / D[g][m].
 template <class Real>
 std::optional<Real> difference_ratio(const Triangle<Real>& t, int m, int g, const Real& p) {
     using std::pow;
     if (t.spacing.constant) return finite_or_na(Real(pow(t.spacing.q, p)));
-    const auto gamma = leading_term(t, p, m, g - 2, g);
-    if (!gamma) return std::nullopt;
-    const Real fine = (*gamma)[2] - (*gamma)[1];
-    if (fine == 0) return std::nullopt;
-    return finite_or_na(Real(((*gamma)[1] - (*gamma)[0]) / fine));
+    return difference_ratio_of(LeadingTerm<Real>(t, m, g - 2, g), p);
 }
 
 // The value of D[g-1][m] / D[g][m] at which the apparent order of cell (g, m) is zero: the limit
@@ -464,7 +508,8 @@ Triangle<Real> compute_values(const std::vector<Real>& values, const Spacing<Rea
                     cell.p_U = order_from_logs(*log_difference[g - 1], *log_difference[g], log_q);
                     if (cell.p_U) growth[g] = finite_or_na(Real(*difference[g - 1] / *difference[g]));  // q^{p_U}
                 } else {
-                    cell.p_U = solve_order([&](const Real& x) { return difference_ratio(t, m, g, x); },
+                    const LeadingTerm<Real> differences(t, m, g - 2, g);
+                    cell.p_U = solve_order([&](const Real& x) { return difference_ratio_of(differences, x); },
                                            Real(*log_difference[g - 1] - *log_difference[g]), log_local[g]);
                     if (cell.p_U) growth[g] = value_ratio(t, m, g, *cell.p_U);
                 }
@@ -480,8 +525,8 @@ Triangle<Real> compute_values(const std::vector<Real>& values, const Spacing<Rea
                     cell.p_E = order_from_logs(*log_error[g - 1], *log_error[g], log_local[g]);
                 else
                     cell.p_E = solve_order(
-                        [&](const Real& x) -> std::optional<Real> {
-                            const auto r = value_ratio(t, m, g, x);
+                        [&, values = LeadingTerm<Real>(t, m, g - 1, g)](const Real& x) -> std::optional<Real> {
+                            const auto r = value_ratio_of(values, x);
                             if (!r) return r;
                             return abs(*r);
                         },
