@@ -248,6 +248,14 @@ int run_race(const RaceOptions& options) {
     if (options.repeats < 1) throw levels::UsageError("--repeats must be at least 1");
     if (options.case3_last_level < 3 || options.case3_last_level > 15)
         throw levels::UsageError("--case3-last-level must be in 3..15 (the pipeline's case III levels)");
+    // Both outputs checked and opened before the race, committed together after it: a bad
+    // --summary path costs no race, and no run leaves the table without its summary.
+    std::vector<std::string> paths{options.output}, names{"-o"};
+    if (!options.summary.empty()) {
+        paths.push_back(options.summary);
+        names.push_back("--summary");
+    }
+    auto outputs = levels::open_outputs(paths, names);
     Progress progress("sph_bench race");
     const std::string load_start = load_average();
     std::vector<OperationCost> costs;
@@ -258,10 +266,9 @@ int run_race(const RaceOptions& options) {
     const std::vector<CaseShare> shares = measure_rre_shares(options, race, progress);
     progress.clear();
     const std::string load_end = load_average();
-    levels::write_file_atomically(options.output,
-                                  race_table(options, race, cost, costs.size(), shares, load_start, load_end));
-    if (!options.summary.empty())
-        levels::write_file_atomically(options.summary, summary_table(options, race, cost, shares, load_start, load_end));
+    outputs[0]->write(race_table(options, race, cost, costs.size(), shares, load_start, load_end));
+    if (outputs.size() > 1) outputs[1]->write(summary_table(options, race, cost, shares, load_start, load_end));
+    levels::commit_together(outputs);
     // The race is honest only if both solve the same discrete problem, to round-off.
     for (const auto& row : race)
         if (!row.agree)

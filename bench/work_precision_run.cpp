@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "atomic_file.hpp"
 #include "errors.hpp"
@@ -387,6 +388,16 @@ std::optional<WorkPrecisionOptions> parse_work_precision_command_line(const std:
 }
 
 void run_work_precision(const WorkPrecisionOptions& options) {
+    // Every output checked and opened before the RRE runs, committed together after them: a bad
+    // path costs no run, and no run leaves some outputs new and the others stale.
+    std::vector<std::string> paths, names;
+    for (const auto& [path, name] : {std::pair{options.points, "--points"}, std::pair{options.rre_timing, "--rre-timing"},
+                                     std::pair{options.text, "--txt"}, std::pair{options.tex, "--tex"}})
+        if (!path.empty()) {
+            paths.push_back(path);
+            names.push_back(name);
+        }
+    auto outputs = levels::open_outputs(paths, names);
     Progress progress("work_precision");
     std::vector<Series> all;
     for (const auto& run : options.runs) {
@@ -395,10 +406,12 @@ void run_work_precision(const WorkPrecisionOptions& options) {
     }
     progress.clear();
     const std::vector<TableRow> rows = cost_rows(all);
-    if (!options.points.empty()) levels::write_file_atomically(options.points, points_text(options, all));
-    if (!options.rre_timing.empty()) levels::write_file_atomically(options.rre_timing, rre_timing_text(options, all));
-    if (!options.text.empty()) levels::write_file_atomically(options.text, costs_text(options, rows));
-    if (!options.tex.empty()) levels::write_file_atomically(options.tex, report_tex(options, all, rows));
+    std::size_t next = 0;
+    if (!options.points.empty()) outputs[next++]->write(points_text(options, all));
+    if (!options.rre_timing.empty()) outputs[next++]->write(rre_timing_text(options, all));
+    if (!options.text.empty()) outputs[next++]->write(costs_text(options, rows));
+    if (!options.tex.empty()) outputs[next++]->write(report_tex(options, all, rows));
+    levels::commit_together(outputs);
 }
 
 }  // namespace bench

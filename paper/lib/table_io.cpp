@@ -61,9 +61,17 @@ void TableFiles::declare(cli::Options& options) {
         .require("tex");
 }
 
-void TableFiles::write(const std::string& twin_text, const std::string& latex) const {
-    write_output(txt, twin_text);
-    write_output(tex, latex);
+TableFiles::TableFiles() = default;
+TableFiles::~TableFiles() = default;
+
+void TableFiles::open() { outputs_ = levels::open_outputs({txt, tex}, {"--txt", "--tex"}); }
+
+void TableFiles::write(const std::string& twin_text, const std::string& latex) {
+    if (outputs_.empty()) open();
+    outputs_[0]->write(twin_text);
+    outputs_[1]->write(latex);
+    levels::commit_together(outputs_);
+    outputs_.clear();
 }
 
 }  // namespace report

@@ -3,12 +3,14 @@
 // Boost.Multiprecision; every other file of the report sees these light declarations.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace levels {
 struct LevelsTable;
+class AtomicOutput;
 }
 namespace cli {
 class Options;
@@ -44,13 +46,22 @@ Table table_of(const levels::LevelsTable& table);
 void write_output(const std::string& path, const std::string& text);
 
 // The two files every table program writes: the text twin (--txt FILE) and the LaTeX table
-// (--tex FILE).
+// (--tex FILE), as one transaction (levels::open_outputs): both appear or neither does.
 struct TableFiles {
     std::string txt, tex;
+    TableFiles();
+    ~TableFiles();  // uncommitted outputs leave nothing behind
     // Declares --txt and --tex on `options`, both required.
     void declare(cli::Options& options);
-    // Writes both, each whole or not at all.
-    void write(const std::string& twin_text, const std::string& latex) const;
+    // After the options are parsed and before the work: checks both paths and creates their
+    // temporary files, so that a bad one ends the run before it starts; the same file twice is
+    // refused (levels::UsageError).
+    void open();
+    // Writes both and commits them together (open() first if it was not called).
+    void write(const std::string& twin_text, const std::string& latex);
+
+private:
+    std::vector<std::unique_ptr<levels::AtomicOutput>> outputs_;
 };
 
 }  // namespace report

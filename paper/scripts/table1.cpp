@@ -31,6 +31,7 @@ int body(const std::vector<std::string>& arguments) {
         .require("rre");
     files.declare(options);
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
+    files.open();  // both outputs checked before the work
 
     const report::RreOutput table = report::RreOutput::read(rre_path);
     if (!table.has_column("abs_error"))

@@ -71,6 +71,7 @@ int body(const std::vector<std::string>& arguments) {
         .require("timing");
     files.declare(options);
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
+    files.open();  // both outputs checked before the work
 
     const std::string& source = timing;
     const levels::LevelsTable table = levels::read_levels_file(source);

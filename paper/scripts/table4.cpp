@@ -64,6 +64,7 @@ int body(const std::vector<std::string>& arguments) {
     inputs.declare(options);
     files.declare(options);
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
+    files.open();  // both outputs checked before the work
     inputs.check();
 
     const report::OrderCriterion criterion;

@@ -64,6 +64,7 @@ int body(const std::vector<std::string>& arguments) {
     options.text("require", require_text, "X", "fail unless every binary128 |E| shown is at most X");
     files.declare(options);
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
+    files.open();  // both outputs checked before the work
     inputs.check();
     std::optional<report::Decimal> require;
     if (!require_text.empty()) {

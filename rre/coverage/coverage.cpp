@@ -204,6 +204,14 @@ int body(const std::vector<std::string>& arguments) {
         .text("tex", tex, "FILE", "also write the report's summary table (LaTeX booktabs) to FILE")
         .flag("check", check, "exit 1 unless the targets hold (rre/coverage/README.md)");
     if (parser.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
+    // Both outputs checked and opened before the runs, committed together after them: a bad
+    // --tex path costs no run, and no run leaves the table without its summary.
+    std::vector<std::string> paths{output}, names{"-o"};
+    if (!tex.empty()) {
+        paths.push_back(tex);
+        names.push_back("--tex");
+    }
+    auto outputs = levels::open_outputs(paths, names);
 
     const levels::LevelsTable manifest = levels::read_levels_file(data + "/sequences.txt");
     const std::size_t name = manifest.column_index("sequence"), kind = manifest.column_index("kind");
@@ -228,8 +236,9 @@ int body(const std::vector<std::string>& arguments) {
     for (const auto& line : summary(rows)) writer.comment(line);
     for (const Outcome& o : rows)
         writer.row({o.sequence, o.kind, o.method, o.value, o.uncertainty, o.abs_error, o.ratio, o.outcome});
-    levels::write_file_atomically(output, writer.text());
-    if (!tex.empty()) levels::write_file_atomically(tex, latex_summary(rows, provenance));
+    outputs[0]->write(writer.text());
+    if (outputs.size() > 1) outputs[1]->write(latex_summary(rows, provenance));
+    levels::commit_together(outputs);
     if (!check) return levels::exit_ok;
     const std::vector<std::string> failures = check_targets(rows);
     for (const auto& f : failures) std::cerr << "rre_coverage: target not met: " << f << "\n";

@@ -10,11 +10,15 @@ if(SPH_TESTS)
   # rre and solver are tested as programs; "atomic" is format's atomic_write_probe under signals.
   set(hostile_target_rre rre)
   set(hostile_target_solver solver)
+  set(hostile_target_table table1)
+  set(hostile_target_work_precision work_precision)
   set(hostile_target_atomic atomic_write_probe)
   set(hostile_target_memory memory_exhaustion_probe)
-  foreach(program rre solver atomic memory)
+  foreach(program rre solver table work_precision atomic memory)
     set(target ${hostile_target_${program}})
-    if(TARGET ${target})
+    # table1 and work_precision come from paper/ and bench/, added after this directory
+    # (unconditionally); $<TARGET_FILE:> resolves them at generation time.
+    if(TARGET ${target} OR program MATCHES "^(table|work_precision)$")
       execute_process(COMMAND bash ${hostile_script} --list ${program}
                       OUTPUT_VARIABLE cases OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE status)
       if(NOT status EQUAL 0)

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Hostile-input contract, one case per call:
 #   hostile_input.sh rre|solver PROGRAM CASE    run one case against PROGRAM
+#   hostile_input.sh table|work_precision PROGRAM CASE
+#                                               a multi-output case against table1 or work_precision
 #   hostile_input.sh atomic PROBE CASE          a signal case against format's atomic_write_probe
 #   hostile_input.sh memory PROBE CASE          an out-of-memory case against memory_exhaustion_probe
-#   hostile_input.sh --list rre|solver|atomic|memory
+#   hostile_input.sh --list rre|solver|table|work_precision|atomic|memory
 #                                               print the case names (CMake registers one test each)
 #                                               and levels::narrowest_exact_precision (not registered)
 # Every failing case checks, for a bad command line, bad data or a bad output target:
@@ -41,22 +43,29 @@ unknown_precision unwritable_output out_symlink out_readonly out_chardev_full
 help_to_full_device version_to_full_device memory_estimate_refused field_file_size_limit
 timing_unwritable_writes_nothing timing_same_file_as_output timing_same_file_other_spelling
 timing_same_file_through_link"
+# Programs with more than one output (levels::open_outputs): every path checked before the work,
+# all committed together or none, the same file twice refused.
+table_cases="tex_unwritable_writes_no_txt txt_unwritable_writes_no_tex tex_same_file_as_txt both_written"
+work_precision_cases="tex_unwritable_writes_nothing points_same_file_as_txt"
 
 if [ "${1:-}" = "--list" ]; then
     case "${2:-}" in
         rre) echo $rre_cases ;;
         solver) echo $solver_cases ;;
+        table) echo $table_cases ;;
+        work_precision) echo $work_precision_cases ;;
         atomic) echo $atomic_cases ;;
         memory) echo $memory_cases ;;
-        *) echo "usage: $0 --list rre|solver|atomic|memory" >&2; exit 2 ;;
+        *) echo "usage: $0 --list rre|solver|table|work_precision|atomic|memory" >&2; exit 2 ;;
     esac
     exit 0
 fi
 if [ $# -ne 3 ]; then
-    echo "usage: $0 rre|solver|atomic|memory PROGRAM CASE  (or --list rre|solver|atomic|memory)" >&2
+    echo "usage: $0 rre|solver|table|work_precision|atomic|memory PROGRAM CASE  (or --list ...)" >&2
     exit 2
 fi
 prog=$1
+source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 bin=$(cd "$(dirname "$2")" && pwd)/$(basename "$2")
 name=$3
 [ -x "$bin" ] || { echo "FAIL: $bin is not an executable (build it first)"; exit 1; }
@@ -93,7 +102,7 @@ expect() {
     local code=$1 where=$2; shift 3
     local args=("$@") has_o=0 a
     for a in "${args[@]}"; do [ "$a" = "-o" ] && has_o=1; done
-    [ $has_o = 1 ] || args+=(-o out.txt)
+    [ $has_o = 1 ] || [ "${no_o:-0}" = 1 ] || args+=(-o out.txt)
     local status=0
     ${runner[@]+"${runner[@]}"} "$bin" "${args[@]}" > stdout.txt 2> stderr.txt < "${stdin_file:-/dev/null}" || status=$?
     echo "command: $prog ${args[*]}"
@@ -480,6 +489,50 @@ run_solver() {
     esac
 }
 
+# --- programs with several outputs ------------------------------------------------------------
+# table1 reads the committed rre output of case I (data/rre), so that every run below would have
+# succeeded but for the output paths; out.txt is the output the failed run must not create.
+run_table() {
+    prog=table1
+    no_o=1
+    local rre_output=$source_dir/data/rre/case1_cubic_mid_known.txt
+    [ -r "$rre_output" ] || { echo "SKIP: $rre_output is not readable"; exit 77; }
+    case $name in
+        tex_unwritable_writes_no_txt)  # the bad --tex is found before the work: no --txt appears
+            expect 1 'nodir/t\.tex' -- --rre "$rre_output" --txt out.txt --tex nodir/t.tex ;;
+        txt_unwritable_writes_no_tex)
+            expect 1 'nodir/t\.txt' -- --rre "$rre_output" --txt nodir/t.txt --tex out.txt ;;
+        tex_same_file_as_txt) echo old > out2.txt
+            expect 2 '--tex \./out2\.txt: the same file as --txt out2\.txt' -- \
+                --rre "$rre_output" --txt out2.txt --tex ./out2.txt
+            [ "$(cat out2.txt)" = old ] || fail "out2.txt changed" ;;
+        both_written)
+            succeed --rre "$rre_output" --txt t.txt --tex t.tex
+            grep -Eq '^h +m0 ' t.txt || fail "t.txt has no header line (h m0 ...)"
+            grep -q 'tabular' t.tex || fail "t.tex has no tabular" ;;
+        *) echo "unknown table case '$name'"; exit 2 ;;
+    esac
+}
+
+# work_precision with the committed case I levels file and a timing file of the form the solver
+# writes (--timing; the numbers are made up): the outputs are refused before any RRE run.
+run_work_precision() {
+    prog=work_precision
+    no_o=1
+    local levels_file=$source_dir/data/solver/case1_cubic.txt
+    [ -r "$levels_file" ] || { echo "SKIP: $levels_file is not readable"; exit 77; }
+    case $name in
+        tex_unwritable_writes_nothing)
+            expect 1 'nodir/w\.tex' -- --run "$levels_file=timing.txt" --points out.txt --txt out.txt.2 --tex nodir/w.tex
+            [ -e out.txt.2 ] && fail "--txt out.txt.2 was created" ;;
+        points_same_file_as_txt)
+            expect 2 '--txt out3\.txt: the same file as --points out3\.txt' -- \
+                --run "$levels_file=timing.txt" --points out3.txt --txt out3.txt
+            [ -e out3.txt ] && fail "out3.txt was created" ;;
+        *) echo "unknown work_precision case '$name'"; exit 2 ;;
+    esac
+}
+
 # --- memory exhaustion in the harness (tests/cli/memory_exhaustion_probe.cpp) -----------------------
 # The probe opens a temporary output and then asks for gigabytes, under a 500 MB cap: through MPFR
 # (GMP's allocation hook) or operator new (std::bad_alloc).
@@ -554,9 +607,11 @@ run_atomic() {
 case $prog in
     rre) run_rre ;;
     solver) run_solver ;;
+    table) run_table ;;
+    work_precision) run_work_precision ;;
     atomic) run_atomic ;;
     memory) run_memory ;;
-    *) echo "unknown program '$prog' (rre, solver, atomic or memory)"; exit 2 ;;
+    *) echo "unknown program '$prog' (rre, solver, table, work_precision, atomic or memory)"; exit 2 ;;
 esac
 if [ $failures -gt 0 ]; then exit 1; fi
 echo "PASS [$prog $name]"
