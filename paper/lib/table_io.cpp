@@ -61,17 +61,27 @@ void TableFiles::declare(cli::Options& options) {
         .require("tex");
 }
 
-TableFiles::TableFiles() = default;
-TableFiles::~TableFiles() = default;
+OutputSet::OutputSet() = default;
+OutputSet::~OutputSet() = default;
 
-void TableFiles::open() { outputs_ = levels::open_outputs({txt, tex}, {"--txt", "--tex"}); }
+void OutputSet::open(const std::vector<std::string>& paths, const std::vector<std::string>& options) {
+    outputs_ = levels::open_outputs(paths, options);
+}
 
-void TableFiles::write(const std::string& twin_text, const std::string& latex) {
-    if (outputs_.empty()) open();
-    outputs_[0]->write(twin_text);
-    outputs_[1]->write(latex);
+void OutputSet::write(std::size_t i, const std::string& text) { outputs_.at(i)->write(text); }
+
+void OutputSet::commit() {
     levels::commit_together(outputs_);
     outputs_.clear();
+}
+
+void TableFiles::open() { outputs_.open({txt, tex}, {"--txt", "--tex"}); }
+
+void TableFiles::write(const std::string& twin_text, const std::string& latex) {
+    if (!outputs_.is_open()) open();
+    outputs_.write(0, twin_text);
+    outputs_.write(1, latex);
+    outputs_.commit();
 }
 
 }  // namespace report

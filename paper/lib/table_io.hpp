@@ -45,12 +45,29 @@ Table table_of(const levels::LevelsTable& table);
 // Writes `text` to `path` whole or not at all (levels::write_file_atomically); "-" is stdout.
 void write_output(const std::string& path, const std::string& text);
 
+// Several outputs as one transaction (levels::open_outputs, commit_together): open() after the
+// options are parsed and before the work checks every path and creates its temporary file, so
+// that a bad one ends the run before it starts, and refuses the same file twice
+// (levels::UsageError); commit() makes all appear, or, on any failure, none. Destroyed without
+// commit(), it leaves nothing behind.
+class OutputSet {
+public:
+    OutputSet();
+    ~OutputSet();
+    // `options[i]` names path i in messages ("--txt").
+    void open(const std::vector<std::string>& paths, const std::vector<std::string>& options);
+    bool is_open() const { return !outputs_.empty(); }
+    void write(std::size_t i, const std::string& text);
+    void commit();
+
+private:
+    std::vector<std::unique_ptr<levels::AtomicOutput>> outputs_;
+};
+
 // The two files every table program writes: the text twin (--txt FILE) and the LaTeX table
 // (--tex FILE), as one transaction (levels::open_outputs): both appear or neither does.
 struct TableFiles {
     std::string txt, tex;
-    TableFiles();
-    ~TableFiles();  // uncommitted outputs leave nothing behind
     // Declares --txt and --tex on `options`, both required.
     void declare(cli::Options& options);
     // After the options are parsed and before the work: checks both paths and creates their
@@ -61,7 +78,7 @@ struct TableFiles {
     void write(const std::string& twin_text, const std::string& latex);
 
 private:
-    std::vector<std::unique_ptr<levels::AtomicOutput>> outputs_;
+    OutputSet outputs_;
 };
 
 }  // namespace report

@@ -47,6 +47,10 @@ int body(const std::vector<std::string>& arguments) {
         .require("sensitivity-tex").require("paper-orders").require("paper-orders-tex");
     if (options.parse(arguments) == cli::Options::Outcome::done) return levels::exit_ok;
     inputs.check();
+    report::OutputSet files;  // all nine checked before the work, committed together after it
+    files.open({txt, tex, summary, grid, sensitivity, sensitivity_tex, orders, orders_tex, sets_tex},
+               {"--txt", "--tex", "--summary", "--grid", "--sensitivity", "--sensitivity-tex", "--paper-orders",
+                "--paper-orders-tex", "--sets-tex"});
     const std::string provenance = "ledger --paper " + paper_file + " " + inputs.provenance();
     const std::vector<report::PaperValue> values = report::read_paper_values(paper_file);
     std::vector<report::LedgerLine> lines = report::build_ledger(inputs, values, paper_file);
@@ -59,8 +63,8 @@ int body(const std::vector<std::string>& arguments) {
         report::sensitivity_text(bands, provenance),     report::sensitivity_latex(bands, provenance),
         report::paper_orders_text(paper_orders, provenance), report::paper_orders_latex(paper_orders, provenance),
         report::ledger_sets_latex(lines, provenance)};
-    const std::string* paths[] = {&txt, &tex, &summary, &grid, &sensitivity, &sensitivity_tex, &orders, &orders_tex, &sets_tex};
-    for (std::size_t i = 0; i < 9; ++i) report::write_output(*paths[i], outputs[i]);
+    for (std::size_t i = 0; i < 9; ++i) files.write(i, outputs[i]);
+    files.commit();
     return levels::exit_ok;
 }
 
