@@ -207,11 +207,16 @@ std::vector<Real> estimate_noise_level(const Triangle<Real>& known, const detail
         if (!f.value || !c.value) return std::nullopt;
         return Real(*f.value - *c.value);
     };
-    // Non-zero D[g-1][m], D[g][m] of one sign, the second not smaller.
+    // Non-zero D[g-1][m], D[g][m] of one sign, the second not smaller. Asked up to four times per
+    // cell, and with a varying spacing each answer costs a leading-term model: kept.
+    std::vector<std::vector<signed char>> grows_known(G, std::vector<signed char>(G, -1));
     auto grows = [&](int g, int m) {
+        if (g >= 0 && g < G && grows_known[g][m] >= 0) return grows_known[g][m] == 1;
         const std::optional<Real> d1 = difference(g - 1, m), d2 = difference(g, m);
-        return d1 && d2 && *d1 != 0 && *d2 != 0 && detail::same_sign(*d1, *d2) &&
-               detail::differences_grow(known, m, g, *d1, *d2);
+        const bool answer = d1 && d2 && *d1 != 0 && *d2 != 0 && detail::same_sign(*d1, *d2) &&
+                            detail::differences_grow(known, m, g, *d1, *d2);
+        if (g >= 0 && g < G) grows_known[g][m] = answer ? 1 : 0;
+        return answer;
     };
     // Steady growth: a growing cell whose growth goes on at a neighbouring level of its column,
     // or (at the corner of the triangle, where the column has no neighbour) whose cell in the
@@ -229,7 +234,7 @@ std::vector<Real> estimate_noise_level(const Triangle<Real>& known, const detail
             const Real d1 = *dd1, d2 = *dd2;
             if (d2 == 0) continue;  // nothing to measure; a zero D1 under a non-zero D2 is growth
             const bool sign_change = d1 != 0 && !detail::same_sign(d1, d2);
-            const bool growth = d1 == 0 || (detail::same_sign(d1, d2) && detail::differences_grow(known, m, g, d1, d2));
+            const bool growth = d1 == 0 || grows(g, m);  // d1, d2 non-zero here: grows' own test
             if (!sign_change && !(growth && !steady[g][m])) continue;
             const Real p = settings.order(m);
             const auto& c2 = known.cells[g][m];

@@ -359,20 +359,24 @@ std::optional<Real> solve_order(const RatioOf& ratio_of, const Real& log_target,
         return finite_or_na(Real(log(*r) - log_target));
     };
     const Real start = log_target / log_local;
+    const std::optional<Real> at_start = residual(start);  // the first iterate and both brackets' first end
     Real p = start;
     for (int k = 0; k < 100; ++k) {
-        const std::optional<Real> f = residual(p);
+        const std::optional<Real> f = k == 0 ? at_start : residual(p);
         if (!f) break;
         const Real step = -*f / log_local;
         p += step;
         if (abs(step) <= tolerance * max(Real(1), abs(p))) return finite_or_na(p);
     }
-    // Bracketing: the sign change of the residual nearest to the start.
+    // Bracketing: the sign change of the residual nearest to the start. A bracket k steps out
+    // holds roots at least (k-1)/8 from the start; once that exceeds the distance of the root
+    // already found by more than a step, no later bracket can hold a nearer one.
     std::optional<Real> best;
     for (int side : {1, -1}) {
         Real a = start;
-        std::optional<Real> fa = residual(a);
+        std::optional<Real> fa = at_start;
         for (int k = 1; k <= 512; ++k) {
+            if (best && Real(k - 2) / 8 > abs(*best - start)) break;
             const Real b = start + Real(side * k) / 8;
             const std::optional<Real> fb = residual(b);
             if (fa && fb && ((*fa > 0) != (*fb > 0) || *fb == 0)) {
