@@ -61,9 +61,27 @@ void TableFiles::declare(cli::Options& options) {
         .require("tex");
 }
 
-void TableFiles::write(const std::string& twin_text, const std::string& latex) const {
-    write_output(txt, twin_text);
-    write_output(tex, latex);
+OutputSet::OutputSet() = default;
+OutputSet::~OutputSet() = default;
+
+void OutputSet::open(const std::vector<std::string>& paths, const std::vector<std::string>& options) {
+    outputs_ = levels::open_outputs(paths, options);
+}
+
+void OutputSet::write(std::size_t i, const std::string& text) { outputs_.at(i)->write(text); }
+
+void OutputSet::commit() {
+    levels::commit_together(outputs_);
+    outputs_.clear();
+}
+
+void TableFiles::open() { outputs_.open({txt, tex}, {"--txt", "--tex"}); }
+
+void TableFiles::write(const std::string& twin_text, const std::string& latex) {
+    if (!outputs_.is_open()) open();
+    outputs_.write(0, twin_text);
+    outputs_.write(1, latex);
+    outputs_.commit();
 }
 
 }  // namespace report

@@ -3,12 +3,14 @@
 // Boost.Multiprecision; every other file of the report sees these light declarations.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace levels {
 struct LevelsTable;
+class AtomicOutput;
 }
 namespace cli {
 class Options;
@@ -43,14 +45,40 @@ Table table_of(const levels::LevelsTable& table);
 // Writes `text` to `path` whole or not at all (levels::write_file_atomically); "-" is stdout.
 void write_output(const std::string& path, const std::string& text);
 
+// Several outputs as one transaction (levels::open_outputs, commit_together): open() after the
+// options are parsed and before the work checks every path and creates its temporary file, so
+// that a bad one ends the run before it starts, and refuses the same file twice
+// (levels::UsageError); commit() makes all appear, or, on any failure, none. Destroyed without
+// commit(), it leaves nothing behind.
+class OutputSet {
+public:
+    OutputSet();
+    ~OutputSet();
+    // `options[i]` names path i in messages ("--txt").
+    void open(const std::vector<std::string>& paths, const std::vector<std::string>& options);
+    bool is_open() const { return !outputs_.empty(); }
+    void write(std::size_t i, const std::string& text);
+    void commit();
+
+private:
+    std::vector<std::unique_ptr<levels::AtomicOutput>> outputs_;
+};
+
 // The two files every table program writes: the text twin (--txt FILE) and the LaTeX table
-// (--tex FILE).
+// (--tex FILE), as one transaction (levels::open_outputs): both appear or neither does.
 struct TableFiles {
     std::string txt, tex;
     // Declares --txt and --tex on `options`, both required.
     void declare(cli::Options& options);
-    // Writes both, each whole or not at all.
-    void write(const std::string& twin_text, const std::string& latex) const;
+    // After the options are parsed and before the work: checks both paths and creates their
+    // temporary files, so that a bad one ends the run before it starts; the same file twice is
+    // refused (levels::UsageError).
+    void open();
+    // Writes both and commits them together (open() first if it was not called).
+    void write(const std::string& twin_text, const std::string& latex);
+
+private:
+    OutputSet outputs_;
 };
 
 }  // namespace report
