@@ -136,11 +136,14 @@ std::string write_report(const Options& options, const levels::LevelsTable& tabl
                                            : prepared.text(best.value);
                 r.cell = prepared.level_label + " = " + prepared.np[best.g] + ", m = " + std::to_string(best.m);
                 r.order = "p_m = " + short_number(best.p_m) + ", p_U = " + short_number(best.p_U);
-                r.verdict = diagnosis_name(blind.cells[best.g][best.m].diagnosis);
+                r.verdict = best.kind.empty() ? std::string(diagnosis_name(blind.cells[best.g][best.m].diagnosis))
+                                              : best.kind + " estimate: " + best_kind_note(best.kind);
             }
-            r.rule = "Among the ok cells whose coarser neighbour is ok too (or has one difference), the one with the "
-                     "smallest U = F_s |V[g][m] - V[g-1][m]| / (r^p_m - 1) + noise, F_s = 1.25 (3 with one difference); "
-                     "abstain when there is none.";
+            r.rule = "Among the ok cells whose coarser neighbour is ok too (or has one difference) and the "
+                     "pre-asymptotic cells with p_m/2 <= p_U <= 2 p_m whose departure shrinks, the one with the smallest "
+                     "U = F_s |V[g][m] - V[g-1][m]| / (r^p_m - 1) + noise (F_s = 1.25, 3 with one difference, Xing and "
+                     "Stern's factor when pre-asymptotic) that no finer value of its column contradicts; else a constant "
+                     "sequence's finest value, or a two-level estimate (F_s = 3); abstain when there is none.";
             results.push_back(r);
         }
         if (G >= 3) {
@@ -161,8 +164,11 @@ std::string write_report(const Options& options, const levels::LevelsTable& tabl
         } else {
             warnings.push_back(var + ": GCI: needs three levels");
         }
-        if (G >= 4) {
-            const LsqReport<Real> l = eca_hoekstra(prepared.h, prepared.vars[v]);
+        // With the formal order (--p0) three levels suffice, as for rre --lsq.
+        if (G >= (options.p0_given ? 3u : 4u)) {
+            const LsqReport<Real> l = eca_hoekstra(
+                prepared.h, prepared.vars[v],
+                options.p0_given ? std::optional<Real>(option_value<Real>("p0", options.p0)) : std::nullopt);
             ReportResult r{"least squares (rre --lsq)", "", "", "", "", ""};
             r.value = l.uncertainty ? value_with_uncertainty(prepared.vars[v][G - 1], *l.uncertainty, prepared.digits)
                                     : prepared.value_text(v, G - 1) + " ± NA";
@@ -174,7 +180,7 @@ std::string write_report(const Options& options, const levels::LevelsTable& tabl
             if (!l.note.empty()) warnings.push_back(var + ": least squares: " + l.note);
             results.push_back(r);
         } else {
-            warnings.push_back(var + ": least squares: needs four levels");
+            warnings.push_back(var + ": least squares: needs four levels (three with --p0)");
         }
         body += heading("Results", 3);
         const char* rows[] = {"value ± U", "cell", "order", "verdict", "rule"};
