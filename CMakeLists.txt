@@ -34,7 +34,7 @@ if(SPH_SANITIZE)
 endif()
 
 # The interface format: levels files, exact number text, atomic output, error types.
-add_library(levels_format STATIC format/levels_file.cpp format/atomic_file.cpp format/latex_text.cpp
+add_library(levels_format STATIC format/levels_file.cpp format/atomic_file.cpp
             format/message_text.cpp format/decimal.cpp format/exact_precision.cpp format/table_text.cpp
             format/escape.cpp format/memory_limit.cpp)
 # Its files are named both ways while the tree moves to path-qualified names: "format/decimal.hpp"

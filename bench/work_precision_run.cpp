@@ -12,7 +12,7 @@
 #include "errors.hpp"
 #include "format/table_text.hpp"
 #include "names.hpp"
-#include "latex_text.hpp"
+#include "format/escape.hpp"
 #include "levels_file.hpp"
 #include "options.hpp"
 #include "precision_names.hpp"

@@ -144,4 +144,27 @@ std::string shell_word(std::string_view text) {
     return out + "'";
 }
 
+std::string latex_escape(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+            case '\\': out += "\\textbackslash{}"; break;
+            case '_': out += "\\_"; break;
+            case '%': out += "\\%"; break;
+            case '&': out += "\\&"; break;
+            case '#': out += "\\#"; break;
+            case '$': out += "\\$"; break;
+            case '{': out += "\\{"; break;
+            case '}': out += "\\}"; break;
+            case '^': out += "\\^{}"; break;
+            case '~': out += "\\~{}"; break;
+            case '|': out += "$|$"; break;
+            case '<': out += "$<$"; break;
+            case '>': out += "$>$"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
 }  // namespace levels

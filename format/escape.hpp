@@ -6,9 +6,12 @@
 #include <string>
 #include <string_view>
 
-#include "latex_text.hpp"  // latex_escape: text in LaTeX, the escape of every generated .tex
-
 namespace levels {
+
+// Text in LaTeX, the escape of every generated .tex file (rre --gci, the tables, the ledger, the
+// numbers, the benchmark's report): TeX's special characters escaped, and |, < and > taken from
+// math mode, since OT1 text fonts have no such glyphs and print others in their place.
+std::string latex_escape(const std::string& text);
 
 // A JSON string literal, quotes included. Valid UTF-8 is kept as it is; a byte that is not part of
 // a valid UTF-8 sequence is taken as Latin-1 and written as \u00XX, so that the result is always

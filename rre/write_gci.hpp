@@ -4,7 +4,7 @@
 #pragma once
 
 #include "gci.hpp"
-#include "latex_text.hpp"
+#include "format/escape.hpp"
 #include "escape.hpp"
 #include "run_common.hpp"
 #include "write_summary.hpp"

@@ -42,6 +42,16 @@ TEST_CASE("html_text and latex_comment", "[escape]") {
     CHECK(levels::latex_comment("x\n\\input{evil}.txt") == "x\\n\\input{evil}.txt");
 }
 
+// The expected strings follow the TeXbook's list of special characters (\ { } $ & # ^ _ % ~),
+// written by hand: \textbackslash{}, \^{} and \~{} for the three without a one-character escape.
+TEST_CASE("latex_escape: every TeX special character, and |, < and > from math", "[escape]") {
+    CHECK(levels::latex_escape("psi_mid 50%") == "psi\\_mid 50\\%");
+    CHECK(levels::latex_escape("a&b#c$d{e}") == "a\\&b\\#c\\$d\\{e\\}");
+    CHECK(levels::latex_escape("x^2~y\\z") == "x\\^{}2\\~{}y\\textbackslash{}z");
+    CHECK(levels::latex_escape("|p| < 1 > 0") == "$|$p$|$ $<$ 1 $>$ 0");
+    CHECK(levels::latex_escape("\\input{evil}") == "\\textbackslash{}input\\{evil\\}");
+}
+
 TEST_CASE("shell_word: pasted back into sh, the same word", "[escape]") {
     CHECK(levels::shell_word("psi_mid") == "psi_mid");
     CHECK(levels::shell_word("data/solver/case1_cubic.txt") == "data/solver/case1_cubic.txt");

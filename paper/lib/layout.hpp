@@ -14,11 +14,11 @@
 
 #include "report_number.hpp"
 #include "format/table_text.hpp"
-#include "latex_text.hpp"
+#include "format/escape.hpp"
 
 namespace report {
 
-using levels::latex_escape;     // format/latex_text.hpp
+using levels::latex_escape;     // format/escape.hpp
 using levels::fixed_text;       // format/table_text.hpp
 using levels::scientific_text;  // format/table_text.hpp
 

@@ -18,7 +18,7 @@
 #include "atomic_file.hpp"
 #include "errors.hpp"
 #include "format/table_text.hpp"
-#include "latex_text.hpp"
+#include "format/escape.hpp"
 #include "levels_file.hpp"
 #include "options.hpp"
 #include "precision.hpp"

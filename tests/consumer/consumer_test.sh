@@ -17,7 +17,7 @@ cmake --install "$build" --prefix "$work/prefix" >"$work/install.log" || { cat "
 for f in bin/solver bin/rre include/sphrre/levels_file.hpp include/sphrre/richardson.hpp lib/cmake/sphrre/sphrreConfig.cmake; do
   [ -e "$work/prefix/$f" ] || { echo "FAIL: the install lacks $f"; exit 1; }
 done
-for f in include/sphrre/atomic_file.hpp include/sphrre/decimal.hpp include/sphrre/latex_text.hpp; do
+for f in include/sphrre/atomic_file.hpp include/sphrre/decimal.hpp include/sphrre/escape.hpp; do
   [ ! -e "$work/prefix/$f" ] || { echo "FAIL: the install has the internal header $f"; exit 1; }
 done
 "$work/prefix/bin/rre" --version >/dev/null || { echo "FAIL: the installed rre does not run"; exit 1; }
